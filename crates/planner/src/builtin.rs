@@ -29,6 +29,10 @@ struct Candidate {
     /// Segment of each hold's start and end, parallel to `holds`.
     hold_segs: Vec<(usize, usize)>,
     tray_ns: u64,
+    /// Images made on an engine able to print more than they need (mono on
+    /// a colour engine): they spend the scarcer capability, so among plans
+    /// that complete at the same time the planner takes the one with fewer.
+    waste: u32,
 }
 
 type Key = (Vec<(bool, bool)>, Option<ModuleIx>, ModuleIx, u64);
@@ -218,16 +222,12 @@ impl<'p> BuiltinPlanner<'p> {
             }
             seen.push(route.lanes.clone());
             let laws = |m: usize| self.config.law(m);
-            // Both ways through an inverter: at speed, or stopping to wait.
-            let modes: &[bool] = if Shape::can_wait(self.path, &route, sheet_m) {
-                &[false, true]
-            } else {
-                &[false]
-            };
-            for &waits in modes {
+            // Never resting, or resting in an inverter or before rejoining.
+            let rests = Shape::rests(self.path, &route, sheet_m);
+            for rest in std::iter::once(None).chain(rests.into_iter().map(Some)) {
                 let forward_only = self.config.forward_only;
                 let Some(shape) =
-                    Shape::with_waits(self.path, &route, sheet_m, &laws, forward_only, waits)
+                    Shape::with_rest(self.path, &route, sheet_m, &laws, forward_only, rest)
                 else {
                     continue;
                 };
@@ -244,6 +244,7 @@ impl<'p> BuiltinPlanner<'p> {
                     )
                 });
                 let tray_ns = *shape.port_ns.last().unwrap_or(&0);
+                let waste = self.waste(marks, &combo);
                 out.push(Arc::new(Candidate {
                     route: route.clone(),
                     marks: marks.to_vec(),
@@ -256,11 +257,31 @@ impl<'p> BuiltinPlanner<'p> {
                     bridging: Vec::new(),
                     hold_segs: Vec::new(),
                     tray_ns,
+                    waste,
                 }));
             }
         }
         out.sort_by_key(|c| c.tray_ns);
         out
+    }
+
+    /// Mono images that `engines` would make on colour engines.
+    fn waste(&self, marks: &[Mark], engines: &[ModuleIx]) -> u32 {
+        let colour = |e: ModuleIx| {
+            matches!(
+                self.path.modules[e].kind,
+                ModuleKind::MarkingEngine {
+                    ink: Ink::Colour,
+                    ..
+                }
+            )
+        };
+        let n = marks
+            .iter()
+            .zip(engines)
+            .filter(|&(m, &e)| m.ink == Ink::Mono && colour(e))
+            .count();
+        n as u32
     }
 
     /// What a sheet holds, relative to its feed time: every nip from the
@@ -274,14 +295,18 @@ impl<'p> BuiltinPlanner<'p> {
             let lane = &self.path.lanes[leg.lane];
             let m = lane.module;
             let gap_ns = |v: f64| (self.config.min_gap_m / v.max(0.05) * 1e9) as u64;
+            // The gap at the lane's nominal speed (its slowest nip), not the
+            // sheet's: a sheet coming to rest would otherwise make it huge.
+            let nominal = lane
+                .nips
+                .iter()
+                .map(|n| n.v_max)
+                .fold(f64::INFINITY, f64::min);
+            let nip_gap = gap_ns(nominal.min(1e3));
             for (k, nip) in lane.nips.iter().enumerate() {
                 let at = shape.port_m[i] + nip.at_m;
                 let (s, e) = (shape.time_at(at), shape.time_at(at + shape.sheet_m));
-                holds.push(Hold::new(
-                    Resource::Nip(leg.lane, k),
-                    s,
-                    e + gap_ns(leg.v_out),
-                ));
+                holds.push(Hold::new(Resource::Nip(leg.lane, k), s, e + nip_gap));
             }
             let enter = shape.time_at(shape.port_m[i]);
             let leave = shape.time_at(shape.port_m[i + 1] + shape.sheet_m);
@@ -302,12 +327,12 @@ impl<'p> BuiltinPlanner<'p> {
                         excludes: others,
                     });
                 }
-                ModuleKind::Inverter { dwell_ms } => {
-                    holds.push(Hold::new(
-                        Resource::Module(m),
-                        enter,
-                        leave + topology::ms_to_ns(dwell_ms),
-                    ));
+                ModuleKind::Inverter { .. } => {
+                    // The dwell is in the shape already (in the lead's
+                    // transfer across the inverter, or in the one after the
+                    // sheet's rest): held from lead in to trail out, plus the gap.
+                    let end = leave + nip_gap + leg.held_dwell_ns;
+                    holds.push(Hold::new(Resource::Module(m), enter, end));
                 }
                 ModuleKind::MarkingEngine { image_time_ms, .. } => {
                     holds.push(Hold::new(
@@ -448,7 +473,7 @@ impl Planner for BuiltinPlanner<'_> {
         } else {
             self.config.max_evaluations
         };
-        let mut best: Option<(u64, Vec<u64>, usize)> = None;
+        let mut best: Option<(u64, u32, Vec<u64>, usize)> = None;
         let mut evaluations = 0;
         let mut cut = false;
         let started = self
@@ -456,7 +481,8 @@ impl Planner for BuiltinPlanner<'_> {
             .deadline
             .map(|(clock, budget)| (clock, clock(), budget));
         for (k, (lb, t_min, c)) in cands.iter().enumerate() {
-            if best.as_ref().is_some_and(|(done, _, _)| *done <= *lb) {
+            // Equal completions may still differ in waste: stop only past them.
+            if best.as_ref().is_some_and(|(done, _, _, _)| *done < *lb) {
                 break;
             }
             let late = started
@@ -468,13 +494,16 @@ impl Planner for BuiltinPlanner<'_> {
             evaluations += 1;
             let shifts = self.fit(c, r.release_ns, *t_min);
             let done = shifts.last().copied().unwrap_or(0) + c.tray_ns;
-            if best.as_ref().is_none_or(|(d, _, _)| done < *d) {
-                best = Some((done, shifts, k));
+            if best
+                .as_ref()
+                .is_none_or(|(d, w, _, _)| (done, c.waste) < (*d, *w))
+            {
+                best = Some((done, c.waste, shifts, k));
             }
         }
         // ok: the first candidate is always evaluated (the budget is ≥ 1 and
         // the deadline only stops after one evaluation), so `best` is set.
-        let (_, shifts, k) = best.expect("at least one candidate evaluated");
+        let (_, _, shifts, k) = best.expect("at least one candidate evaluated");
         let c = Arc::clone(&cands[k].2);
         Ok(self.commit(r, &c, &shifts, evaluations, cut))
     }

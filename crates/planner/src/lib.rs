@@ -54,9 +54,17 @@
 //!
 //! No resource is double-booked and every transfer is feasible by
 //! construction; [`verify`] checks both independently. The shape leaves no
-//! slack inside lanes (a sheet never waits en route; it waits in its
-//! feeder), which keeps planning fast and the plans simple, at some cost in
-//! throughput on congested paths.
+//! slack inside lanes: a sheet waits in its feeder and, on a duplex route,
+//! at one rest ([`shape::Rest`]): stopped inside the inverter (which stays
+//! held) or after it, one module before the director that merges it back
+//! into traffic (only the nips gripping it are held), so that its second
+//! pass can be placed apart from its first. Each way (never resting, each
+//! rest) is its own candidate. Among candidates that complete at the same
+//! time the planner takes the one that makes fewer mono images on colour
+//! engines (colour capacity is the scarcer). This keeps planning fast and
+//! the plans simple, at a cost in throughput on congested paths: on the
+//! PARC fixture a rigid pass through a shared director or engine resonates
+//! with the sheets planned after it (see the issue notes for figures).
 
 pub mod bound;
 mod builtin;

@@ -30,6 +30,9 @@ pub struct Leg {
     pub limits: Limits,
     /// Law executing the transfer.
     pub law: Law,
+    /// An inverter's dwell the sheet cannot spend in it (it moves at a
+    /// process speed throughout): held by the inverter after the sheet.
+    pub held_dwell_ns: u64,
 }
 
 /// A sheet's timing shape on one route.
@@ -43,10 +46,10 @@ pub struct Shape {
     pub port_m: Vec<f64>,
     /// Sheet length, m.
     pub sheet_m: f64,
-    /// Ports (indices into `port_m`) where the sheet may wait, at rest and
-    /// wholly inside the inverter it has just crossed, for as long as the
-    /// schedule needs: the lead stops at the inverter's exit and the next
-    /// transfer starts from rest (a CAIF transfer that holds still first).
+    /// Ports (indices into `port_m`) where the sheet may wait, at rest, for
+    /// as long as the schedule needs ([`Rest`]): the lead stops at the port
+    /// and the next transfer starts from rest (a CAIF transfer that holds
+    /// still first).
     pub buffers: Vec<usize>,
 }
 
@@ -59,111 +62,83 @@ impl Shape {
         laws: &dyn Fn(usize) -> LawChoice,
         forward_only: bool,
     ) -> Option<Shape> {
-        Self::with_waits(path, route, sheet_m, laws, forward_only, false)
+        Self::with_rest(path, route, sheet_m, laws, forward_only, None)
     }
 
-    /// Whether the route has an inverter where the sheet could wait.
-    pub fn can_wait(path: &PaperPath, route: &Route, sheet_m: f64) -> bool {
+    /// The ways the sheet may rest on `route` (besides never resting).
+    pub fn rests(path: &PaperPath, route: &Route, sheet_m: f64) -> Vec<Rest> {
         let mut port_m = route.starts_m.clone();
         port_m.push(route.length_m);
         let fixed = process_speeds(path, route, &port_m, sheet_m);
-        !buffer_ports(path, route, sheet_m, &fixed).is_empty()
+        [Rest::Inverter, Rest::Rejoin]
+            .into_iter()
+            .filter(|&r| !rest_ports(path, route, sheet_m, &fixed, r).is_empty())
+            .collect()
     }
 
-    /// The shape, stopping the sheet in every inverter it can wait in when
-    /// `waits` (else the sheet passes inverters at speed, their dwell added).
-    pub fn with_waits(
+    /// The shape, stopping the sheet where `rest` says (else never).
+    pub fn with_rest(
         path: &PaperPath,
         route: &Route,
         sheet_m: f64,
         laws: &dyn Fn(usize) -> LawChoice,
         forward_only: bool,
-        waits: bool,
+        rest: Option<Rest>,
     ) -> Option<Shape> {
         let n = route.lanes.len();
         let mut port_m = route.starts_m.clone();
         port_m.push(route.length_m);
         let grip = gripping_limits(path, route, &port_m, sheet_m);
-        let mut fixed = process_speeds(path, route, &port_m, sheet_m);
-        let buffers = if waits {
-            buffer_ports(path, route, sheet_m, &fixed)
-        } else {
-            Vec::new()
-        };
-        for &b in &buffers {
-            fixed[b] = Some(0.0);
-        }
-        let speeds = speed_profile(route, path, &grip, &fixed)?;
-        let mut legs = Vec::with_capacity(n);
-        let mut port_ns = vec![0u64];
-        for i in 0..n {
-            let lane = route.lanes[i];
-            let length_m = path.lanes[lane].length_m;
-            let limits = grip[i];
-            let module = path.lanes[lane].module;
-            let dt_min =
-                control::forward::min_duration(speeds[i], speeds[i + 1], length_m, &limits)?
-                    .max(1e-9);
-            // An inverter's dwell: where the sheet stops (the leg after a
-            // buffer) or inside the inverter leg when it cannot stop there.
-            let dwell_of = |lane: usize| match path.modules[path.lanes[lane].module].kind {
-                ModuleKind::Inverter { dwell_ms } => dwell_ms * 1e-3,
-                _ => 0.0,
-            };
-            let after_buffer = buffers.contains(&i);
-            let dwell = if after_buffer {
-                dwell_of(route.lanes[i - 1])
-            } else if buffers.contains(&(i + 1)) {
-                0.0
-            } else {
-                dwell_of(lane)
-            };
-            let mut dt_ns = (((dt_min + dwell) * 1e9).ceil() as u64).max(1);
-            if let Some(t) = path.lanes[lane].transit_ns
-                && t > dt_ns
-            {
-                dt_ns = t;
+        let fixed = process_speeds(path, route, &port_m, sheet_m);
+        let buffers = rest.map_or_else(Vec::new, |r| rest_ports(path, route, sheet_m, &fixed, r));
+        // Ports where the sheet stops: its rests, and the exit of any
+        // inverter whose dwell the sheet cannot spend there at speed.
+        let mut stops = buffers.clone();
+        let mut held_dwell = false;
+        for _ in 0..=n {
+            let mut fixed = fixed.clone();
+            for &b in &stops {
+                fixed[b] = Some(0.0);
             }
-            let (law, dt_ns) = if after_buffer {
-                // From rest: CAIF (hold still, ramp, coast), so any extra wait
-                // only moves its switch time t'_0.
-                let t = caif_duration(speeds[i], speeds[i + 1], length_m, &limits)? + dwell;
-                (Law::Caif, ((t * 1e9).ceil() as u64).max(dt_ns))
-            } else {
-                let pick = |dt_ns| {
-                    choose(
-                        laws(module),
-                        forward_only,
-                        speeds[i],
-                        speeds[i + 1],
-                        length_m,
-                        dt_ns,
-                        dt_min,
-                        &limits,
-                    )
-                };
-                // A dwell the lane cannot absorb at these speeds (the sheet
-                // cannot slow enough) stays in the inverter's hold only.
-                pick(dt_ns).or_else(|| pick(((dt_min * 1e9).ceil() as u64).max(1)))?
-            };
-            legs.push(Leg {
-                lane,
-                v_in: speeds[i],
-                v_out: speeds[i + 1],
-                length_m,
-                duration_ns: dt_ns,
-                limits,
-                law,
-            });
-            port_ns.push(port_ns[i] + dt_ns);
+            let speeds = speed_profile(route, path, &grip, &fixed)?;
+            match legs(
+                path,
+                route,
+                &grip,
+                &speeds,
+                &stops,
+                laws,
+                forward_only,
+                held_dwell,
+            ) {
+                Ok((legs, port_ns)) => {
+                    return Some(Shape {
+                        legs,
+                        port_ns,
+                        port_m,
+                        sheet_m,
+                        buffers,
+                    });
+                }
+                Err(Some(exit)) => {
+                    // Stop at the exit, or else (a process speed there) at the entry.
+                    let free =
+                        |j: usize| j > 0 && j < n && fixed[j].is_none() && !stops.contains(&j);
+                    match [exit, exit - 1].into_iter().find(|&j| free(j)) {
+                        Some(j) => stops.push(j),
+                        None => held_dwell = true,
+                    }
+                }
+                // A stop for a dwell made the shape infeasible: no stops,
+                // the dwell held by the inverter instead.
+                Err(None) if stops.len() > buffers.len() && !held_dwell => {
+                    stops.truncate(buffers.len());
+                    held_dwell = true;
+                }
+                Err(_) => return None,
+            }
         }
-        Some(Shape {
-            legs,
-            port_ns,
-            port_m,
-            sheet_m,
-            buffers,
-        })
+        None
     }
 
     /// Time offset, ns, at which the lead edge reaches route position `x`
@@ -232,6 +207,108 @@ impl Shape {
         }
         out
     }
+}
+
+/// Legs and port times for `speeds`, the sheet stopping at `stops` (an
+/// inverter's dwell is spent in the leg after a stop at its exit, else in
+/// the inverter's own leg). `Err(Some(j))`: an inverter ending at port `j`
+/// cannot absorb its dwell at speed; `Err(None)`: no law fits.
+#[allow(clippy::too_many_arguments)]
+fn legs(
+    path: &PaperPath,
+    route: &Route,
+    grip: &[Limits],
+    speeds: &[f64],
+    stops: &[usize],
+    laws: &dyn Fn(usize) -> LawChoice,
+    forward_only: bool,
+    held_dwell: bool,
+) -> Result<(Vec<Leg>, Vec<u64>), Option<usize>> {
+    let n = route.lanes.len();
+    let mut legs = Vec::with_capacity(n);
+    let mut port_ns = vec![0u64];
+    let dwell_of = |lane: usize| match path.modules[path.lanes[lane].module].kind {
+        ModuleKind::Inverter { dwell_ms } => dwell_ms * 1e-3,
+        _ => 0.0,
+    };
+    for i in 0..n {
+        let lane = route.lanes[i];
+        let length_m = path.lanes[lane].length_m;
+        let limits = grip[i];
+        let module = path.lanes[lane].module;
+        let mut held = 0;
+        let dt_min = control::forward::min_duration(speeds[i], speeds[i + 1], length_m, &limits)
+            .ok_or(None)?
+            .max(1e-9);
+        let after_stop = stops.contains(&i);
+        // Stopped at an inverter's exit, or at its entry: its dwell follows.
+        let dwell = if after_stop {
+            dwell_of(route.lanes[i - 1]) + dwell_of(lane)
+        } else if stops.contains(&(i + 1)) {
+            0.0
+        } else {
+            dwell_of(lane)
+        };
+        let mut dt_ns = (((dt_min + dwell) * 1e9).ceil() as u64).max(1);
+        if let Some(t) = path.lanes[lane].transit_ns
+            && t > dt_ns
+        {
+            dt_ns = t;
+        }
+        let (law, dt_ns) = if after_stop {
+            // From rest: CAIF (hold still, ramp, coast), so any extra wait
+            // only moves its switch time t'_0.
+            let t = caif_duration(speeds[i], speeds[i + 1], length_m, &limits).ok_or(None)? + dwell;
+            (Law::Caif, ((t * 1e9).ceil() as u64).max(dt_ns))
+        } else {
+            let picked = choose(
+                laws(module),
+                forward_only,
+                speeds[i],
+                speeds[i + 1],
+                length_m,
+                dt_ns,
+                dt_min,
+                &limits,
+            );
+            // A dwell the lane cannot absorb at these speeds (the sheet
+            // cannot slow enough to spend it there): stop at its exit; where
+            // no stop is possible (a process speed on both sides), the dwell
+            // is the inverter's own time (`Leg::held_dwell_ns`), not the sheet's.
+            match picked {
+                Some(p) => p,
+                None if dwell > 0.0 && held_dwell => {
+                    let at_speed = ((dt_min * 1e9).ceil() as u64).max(1);
+                    let p = choose(
+                        laws(module),
+                        forward_only,
+                        speeds[i],
+                        speeds[i + 1],
+                        length_m,
+                        at_speed,
+                        dt_min,
+                        &limits,
+                    )
+                    .ok_or(None)?;
+                    held = dt_ns.saturating_sub(p.1);
+                    p
+                }
+                None => return Err(if dwell > 0.0 { Some(i + 1) } else { None }),
+            }
+        };
+        legs.push(Leg {
+            lane,
+            v_in: speeds[i],
+            v_out: speeds[i + 1],
+            length_m,
+            duration_ns: dt_ns,
+            limits,
+            law,
+            held_dwell_ns: held,
+        });
+        port_ns.push(port_ns[i] + dt_ns);
+    }
+    Ok((legs, port_ns))
 }
 
 /// The law of one transfer of duration `dt_ns` (the shortest forward one,
@@ -346,32 +423,57 @@ fn gripping_limits(path: &PaperPath, route: &Route, port_m: &[f64], sheet_m: f64
         .collect()
 }
 
-/// Process speed imposed at each port: while any part of the sheet is in an
-/// engine (lead from the engine's entry to its exit plus a sheet length).
-/// Exit ports of inverters that hold a whole sheet and are not in an
-/// engine's process-speed zone: there the sheet may wait.
-fn buffer_ports(
+/// Where a sheet may rest, waiting for as long as the schedule needs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rest {
+    /// Wholly inside each inverter it crosses, lead at the inverter's exit
+    /// (the inverter stays held while the sheet waits).
+    Inverter,
+    /// After an inverter, one module before the first director that merges
+    /// it back into traffic, on plain nip modules (the inverter is free
+    /// again; only the nips gripping the resting sheet are held).
+    Rejoin,
+}
+
+/// Ports where the sheet rests for `rest`; never where a process speed is
+/// imposed or a lane has a fixed (imported) transit time.
+fn rest_ports(
     path: &PaperPath,
     route: &Route,
     sheet_m: f64,
     fixed: &[Option<f64>],
+    rest: Rest,
 ) -> Vec<usize> {
-    route
-        .lanes
-        .iter()
-        .enumerate()
-        .filter(|&(i, &l)| {
-            let lane = &path.lanes[l];
-            matches!(path.modules[lane.module].kind, ModuleKind::Inverter { .. })
-                && lane.length_m >= sheet_m
-                && i + 1 < route.lanes.len()
-                && fixed[i + 1].is_none()
-                && lane.transit_ns.is_none()
-        })
-        .map(|(i, _)| i + 1)
-        .collect()
+    let kind = |i: usize| &path.modules[path.lanes[route.lanes[i]].module].kind;
+    let free = |i: usize| fixed[i].is_none() && path.lanes[route.lanes[i]].transit_ns.is_none();
+    let n = route.lanes.len();
+    let inverters = (0..n).filter(|&i| {
+        matches!(kind(i), ModuleKind::Inverter { .. })
+            && path.lanes[route.lanes[i]].length_m >= sheet_m
+            && i + 1 < n
+            && free(i + 1)
+    });
+    match rest {
+        Rest::Inverter => inverters.map(|i| i + 1).collect(),
+        Rest::Rejoin => inverters
+            .filter_map(|i| {
+                // The first director after the inverter; the sheet rests
+                // one lane before it (so it is wholly out of the director),
+                // on plain nip lanes holding at least a sheet length.
+                let d = (i + 1..n).find(|&j| !matches!(kind(j), ModuleKind::Nip))?;
+                let rest = d.checked_sub(1).filter(|&r| r > i + 1)?;
+                let held: f64 = (i + 1..rest)
+                    .map(|j| path.lanes[route.lanes[j]].length_m)
+                    .sum();
+                let director = matches!(kind(d), ModuleKind::Director { .. });
+                (director && held >= sheet_m && free(rest) && free(rest - 1)).then_some(rest)
+            })
+            .collect(),
+    }
 }
 
+/// Process speed imposed at each port: while any part of the sheet is in an
+/// engine (lead from the engine's entry to its exit plus a sheet length).
 fn process_speeds(
     path: &PaperPath,
     route: &Route,
