@@ -8,8 +8,11 @@ use crate::shape::Shape;
 use std::collections::HashMap;
 use std::sync::Arc;
 
+mod cycle;
 mod fit;
+mod stream;
 use fit::split_segments;
+pub use stream::{plan_stream, plan_stream_timed};
 use topology::{Ink, Mark, ModuleIx, ModuleKind, PaperPath, Route, RouteRequest};
 
 /// One way to serve a kind of sheet: route, engines, shape and holds.
@@ -49,6 +52,16 @@ pub struct BuiltinPlanner<'p> {
     cache: HashMap<Key, Vec<Arc<Candidate>>>,
     committed: Vec<(SheetRequest, SheetPlan, Vec<Hold>)>,
     avoid: Vec<ModuleIx>,
+    cycles: HashMap<usize, cycle::Cycle>,
+}
+
+/// A way to schedule one sheet: candidate, segment shifts and the search
+/// effort spent.
+struct Choice {
+    candidate: Arc<Candidate>,
+    shifts: Vec<u64>,
+    evaluations: usize,
+    cut: bool,
 }
 
 impl<'p> BuiltinPlanner<'p> {
@@ -64,6 +77,7 @@ impl<'p> BuiltinPlanner<'p> {
             cache: HashMap::new(),
             committed: Vec::new(),
             avoid: config.avoid.clone(),
+            cycles: HashMap::new(),
             config,
         }
     }
@@ -420,17 +434,9 @@ impl<'p> BuiltinPlanner<'p> {
         plan
     }
 
-    fn no_route(&self, r: &SheetRequest, why: &str) -> PlanError {
-        PlanError::NoRoute {
-            job: r.id.job,
-            page: r.id.page,
-            why: why.to_string(),
-        }
-    }
-}
-
-impl Planner for BuiltinPlanner<'_> {
-    fn plan(&mut self, r: &SheetRequest) -> Result<SheetPlan, PlanError> {
+    /// The sheet-by-sheet choice: the earliest completion over candidates
+    /// (best-first, within the evaluation budget), fewer wasted images on ties.
+    fn greedy(&mut self, r: &SheetRequest) -> Result<Choice, PlanError> {
         let outputs = self.allowed_outputs(r);
         if outputs.is_empty() {
             return Err(self.no_route(r, "its output is held by another unfinished job"));
@@ -504,8 +510,37 @@ impl Planner for BuiltinPlanner<'_> {
         // ok: the first candidate is always evaluated (the budget is ≥ 1 and
         // the deadline only stops after one evaluation), so `best` is set.
         let (_, _, shifts, k) = best.expect("at least one candidate evaluated");
-        let c = Arc::clone(&cands[k].2);
-        Ok(self.commit(r, &c, &shifts, evaluations, cut))
+        Ok(Choice {
+            candidate: Arc::clone(&cands[k].2),
+            shifts,
+            evaluations,
+            cut,
+        })
+    }
+
+    fn no_route(&self, r: &SheetRequest, why: &str) -> PlanError {
+        PlanError::NoRoute {
+            job: r.id.job,
+            page: r.id.page,
+            why: why.to_string(),
+        }
+    }
+}
+
+impl Planner for BuiltinPlanner<'_> {
+    fn plan(&mut self, r: &SheetRequest) -> Result<SheetPlan, PlanError> {
+        let choice = match self.cyclic(r) {
+            Some(c) => c,
+            None => self.greedy(r)?,
+        };
+        let Choice {
+            candidate,
+            shifts,
+            evaluations,
+            cut,
+            ..
+        } = choice;
+        Ok(self.commit(r, &candidate, &shifts, evaluations, cut))
     }
 
     fn replan(&mut self, now_ns: u64, failed: &[ModuleIx]) -> Replan {
@@ -551,61 +586,4 @@ impl Planner for BuiltinPlanner<'_> {
         *self = fresh;
         report
     }
-}
-
-/// Plans a stream of requests online, in release order; a sheet whose
-/// output is held by another job waits until that job is fully planned.
-pub fn plan_stream(
-    planner: &mut BuiltinPlanner<'_>,
-    requests: &[SheetRequest],
-) -> Vec<Result<SheetPlan, PlanError>> {
-    plan_stream_timed(planner, requests, || 0).0
-}
-
-/// [`plan_stream`], also returning each sheet's planning time (ns) as read
-/// from `clock` (the caller's: this crate reads no clock of its own).
-pub fn plan_stream_timed(
-    planner: &mut BuiltinPlanner<'_>,
-    requests: &[SheetRequest],
-    clock: impl Fn() -> u64,
-) -> (Vec<Result<SheetPlan, PlanError>>, Vec<u64>) {
-    let mut times = vec![0u64; requests.len()];
-    planner.prepare(requests);
-    let mut order: Vec<usize> = (0..requests.len()).collect();
-    order.sort_by_key(|&i| (requests[i].release_ns, requests[i].id));
-    let mut results: Vec<Option<Result<SheetPlan, PlanError>>> = vec![None; requests.len()];
-    let mut waiting: Vec<usize> = Vec::new();
-    let mut job_next: HashMap<usize, usize> = HashMap::new();
-    let mut run = |i: usize,
-                   planner: &mut BuiltinPlanner<'_>,
-                   results: &mut Vec<Option<Result<SheetPlan, PlanError>>>| {
-        let t = clock();
-        results[i] = Some(planner.plan(&requests[i]));
-        times[i] = clock().saturating_sub(t);
-    };
-    for i in order {
-        waiting.push(i);
-        loop {
-            let ready = waiting.iter().position(|&w| {
-                let r = &requests[w];
-                job_next.get(&r.id.job).copied().unwrap_or(0) == r.id.page && planner.output_free(r)
-            });
-            let Some(k) = ready else { break };
-            let w = waiting.remove(k);
-            run(w, planner, &mut results);
-            *job_next.entry(requests[w].id.job).or_insert(0) += 1;
-        }
-    }
-    // Whatever still waits (its job's earlier pages failed, or its output
-    // never came free) is planned now, and fails with the reason.
-    for w in waiting {
-        run(w, planner, &mut results);
-    }
-    (
-        results
-            .into_iter()
-            .map(|r| r.expect("every request planned")) // ok: each index is run once above
-            .collect(),
-        times,
-    )
 }

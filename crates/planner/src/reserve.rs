@@ -191,6 +191,39 @@ impl Reservations {
         }
     }
 
+    /// The same resource indices with nothing committed: a scratch table
+    /// for holds compiled against `self`.
+    pub fn emptied(&self) -> Reservations {
+        Reservations {
+            index: self.index.clone(),
+            lists: vec![Intervals::default(); self.lists.len()],
+        }
+    }
+
+    /// Whether holds placed at `(start shift, end shift)` each meet a copy
+    /// of themselves moved `q · period` later, for some `q ≥ 1`: a stream
+    /// of such sheets one `period` apart would collide with itself.
+    pub fn meets_own_copies(holds: &[CompiledHold], shifts: &[(u64, u64)], period: u64) -> bool {
+        let mut by: HashMap<u32, Vec<(i128, i128)>> = HashMap::new();
+        for (h, &(a, b)) in holds.iter().zip(shifts) {
+            let iv = ((h.start + a) as i128, (h.end + b) as i128);
+            by.entry(h.id).or_default().push(iv);
+        }
+        let p = period.max(1) as i128;
+        holds.iter().zip(shifts).any(|(h, &(a, b))| {
+            let (sa, ea) = ((h.start + a) as i128, (h.end + b) as i128);
+            h.conflicts
+                .iter()
+                .filter_map(|k| by.get(k))
+                .flatten()
+                .any(|&(sb, eb)| {
+                    // Copy of b at +q p meets a iff sa − eb < q p < ea − sb.
+                    let q = (sa - eb).div_euclid(p) + 1;
+                    q.max(1) * p < ea - sb
+                })
+        })
+    }
+
     /// Start and end offsets of a compiled hold, ns.
     pub fn span(h: &CompiledHold) -> (u64, u64) {
         (h.start, h.end)

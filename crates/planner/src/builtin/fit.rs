@@ -11,35 +11,42 @@ impl BuiltinPlanner<'_> {
     /// meets a committed interval restarts the fit after that interval.
     /// The last segment also respects the output order (`arrival_min`).
     pub(super) fn fit(&self, c: &Candidate, release: u64, t_min: u64) -> Vec<u64> {
+        Self::fit_in(&self.reservations, c, release, t_min)
+    }
+
+    /// [`Self::fit`] against the reservations `res`.
+    pub(super) fn fit_in(res: &Reservations, c: &Candidate, release: u64, t_min: u64) -> Vec<u64> {
         let n = c.segments.len();
         if n == 1 {
-            return vec![self.reservations.earliest(&c.segments[0], t_min)];
+            return vec![res.earliest(&c.segments[0], t_min)];
         }
-        self.fit_backward(c, release, t_min)
-            .unwrap_or_else(|| self.fit_forward(c, release, t_min))
+        Self::fit_backward(res, c, release, t_min)
+            .unwrap_or_else(|| Self::fit_forward(res, c, release, t_min))
     }
 
     /// Backwards from the last segment: it as early as it fits, the ones
     /// before it as late as they fit before it (so the sheet waits in the
     /// inverter as little as possible), then the holds spanning each wait.
     /// Gives up after a few conflicts.
-    fn fit_backward(&self, c: &Candidate, release: u64, t_min: u64) -> Option<Vec<u64>> {
+    fn fit_backward(
+        res: &Reservations,
+        c: &Candidate,
+        release: u64,
+        t_min: u64,
+    ) -> Option<Vec<u64>> {
         let n = c.segments.len();
         let mut base = t_min.max(release);
         for _ in 0..8 {
             let mut shifts = vec![0u64; n];
-            shifts[n - 1] = self.reservations.earliest(&c.segments[n - 1], base);
+            shifts[n - 1] = res.earliest(&c.segments[n - 1], base);
             let mut ok = true;
             for k in (0..n - 1).rev() {
-                match self
-                    .reservations
-                    .latest(&c.segments[k], release, shifts[k + 1])
-                {
+                match res.latest(&c.segments[k], release, shifts[k + 1]) {
                     Some(t) => shifts[k] = t,
                     None => {
                         // Segment k fits no earlier than its earliest fit:
                         // the segments after it cannot start before that.
-                        let early = self.reservations.earliest(&c.segments[k], release);
+                        let early = res.earliest(&c.segments[k], release);
                         base = (shifts[n - 1] + 1).max(early);
                         ok = false;
                         break;
@@ -50,8 +57,7 @@ impl BuiltinPlanner<'_> {
                 continue;
             }
             let clash = c.bridging.iter().find_map(|(h, a, b)| {
-                self.reservations
-                    .conflict_split(h, shifts[*a], shifts[*b])
+                res.conflict_split(h, shifts[*a], shifts[*b])
                     .map(|end| (Reservations::span(h).0, end))
             });
             match clash {
@@ -65,20 +71,20 @@ impl BuiltinPlanner<'_> {
     /// Forwards: each segment at its earliest fit after the previous one; a
     /// hold spanning a wait that meets a committed interval restarts the fit
     /// after that interval. Always ends (every restart moves past an interval).
-    fn fit_forward(&self, c: &Candidate, release: u64, t_min: u64) -> Vec<u64> {
+    fn fit_forward(res: &Reservations, c: &Candidate, release: u64, t_min: u64) -> Vec<u64> {
         let n = c.segments.len();
         let mut start = release;
         'restart: loop {
-            let mut shifts = vec![self.reservations.earliest(&c.segments[0], start)];
+            let mut shifts = vec![res.earliest(&c.segments[0], start)];
             for k in 1..n {
                 let base = if k == n - 1 {
                     shifts[k - 1].max(t_min)
                 } else {
                     shifts[k - 1]
                 };
-                shifts.push(self.reservations.earliest(&c.segments[k], base));
+                shifts.push(res.earliest(&c.segments[k], base));
                 for (h, a, b) in c.bridging.iter().filter(|x| x.2 == k) {
-                    if let Some(end) = self.reservations.conflict_split(h, shifts[*a], shifts[*b]) {
+                    if let Some(end) = res.conflict_split(h, shifts[*a], shifts[*b]) {
                         let (s, _) = Reservations::span(h);
                         start = shifts[0] + end.saturating_sub(s + shifts[*a]).max(1);
                         continue 'restart;

@@ -1,0 +1,304 @@
+//! Cyclic plans for repeating jobs (modulo scheduling).
+//!
+//! A job's sheets are known when it arrives. When their kinds repeat with a
+//! short period, the planner first finds a *cycle*: one candidate per slot
+//! of `m` consecutive sheets and their feed offsets, such that the cycle
+//! repeated every `T` collides neither with itself nor with its own copies,
+//! and its sheets leave in page order, cycle after cycle. `T` starts at the
+//! throughput bound's period of `m` sheets and grows in small steps until a
+//! greedy placement of the slots in a modulo reservation table succeeds.
+//!
+//! Sheet-by-sheet greedy planning packs each sheet as early as it can and so
+//! over-fills resources that later passes of the same route need (a duplex
+//! sheet's second pass meets the first passes of the sheets fed after it):
+//! the stream then stalls for seconds. The cycle is a steady state chosen
+//! with those later passes in view. Planning a sheet of the job then fits
+//! its slot's candidate no earlier than its place on the cycle's grid
+//! (still against the real reservations, so nothing is ever double-booked).
+
+use super::{BuiltinPlanner, Candidate, Choice};
+use crate::request::SheetRequest;
+use crate::reserve::Reservations;
+use std::sync::Arc;
+use topology::ModuleIx;
+
+/// Origin of the modulo table, ns: far from zero so that copies of the
+/// cycle shifted back by several periods stay positive.
+const ORIGIN: u64 = 1_000_000_000_000;
+
+/// Longest period tried: `T = T_bound · (1 + STEPS / 100)`.
+const STEPS: u64 = 64;
+
+/// Candidates per slot considered for the cycle.
+const CANDIDATES: usize = 32;
+
+/// A slot placed in the modulo table: candidate, segment shifts, tray time.
+type Placed = (Arc<Candidate>, Vec<u64>, u64);
+
+/// A cycle of a job: candidate and relative feed per slot, and the period.
+#[derive(Clone, Debug)]
+pub(super) struct Cycle {
+    /// Period of `slots.len()` sheets, ns.
+    pub period: u64,
+    /// Per slot: the candidate and its segment shifts relative to slot 0's
+    /// feed (signed: a duplex slot may be fed before slot 0).
+    pub slots: Vec<(Arc<Candidate>, Vec<i64>)>,
+    /// Feed of slot 0 in cycle 0: set so that no sheet of the first cycle
+    /// is due before its release. The grid never moves: a sheet that cannot
+    /// be placed on it is fitted as early as it can after it.
+    pub base: Option<i64>,
+}
+
+impl Cycle {
+    /// Slot and cycle number of the job's `k`-th sheet.
+    pub fn slot(&self, k: usize) -> (usize, i64) {
+        let m = self.slots.len();
+        (k % m, (k / m) as i64)
+    }
+
+    /// Grid time of the job's `k`-th sheet's feed, if the grid is anchored.
+    pub fn target(&self, k: usize) -> Option<i64> {
+        let (j, q) = self.slot(k);
+        Some(self.base? + q * self.period as i64 + self.slots[j].1[0])
+    }
+}
+
+/// The smallest period `p ≤ 16` with which the kinds of `sheets` repeat.
+pub(super) fn pattern(sheets: &[SheetRequest]) -> Option<usize> {
+    let kind = |r: &SheetRequest| (r.marks.clone(), r.feeder, r.output, r.length_m.to_bits());
+    (1..=16.min(sheets.len() / 2))
+        .find(|&p| (p..sheets.len()).all(|i| kind(&sheets[i]) == kind(&sheets[i - p])))
+}
+
+impl BuiltinPlanner<'_> {
+    /// Finds a cycle for `slots` (one request per slot, in page order)
+    /// towards `output`, its period searched from `t_bound` up.
+    pub(super) fn find_cycle(
+        &mut self,
+        slots: &[SheetRequest],
+        output: ModuleIx,
+        t_bound: u64,
+    ) -> Option<Cycle> {
+        // The quickest candidates of each slot (they are sorted by route time).
+        let cands: Vec<Vec<Arc<Candidate>>> = slots
+            .iter()
+            .map(|r| {
+                self.candidates(r, output)
+                    .into_iter()
+                    .take(CANDIDATES)
+                    .collect()
+            })
+            .collect();
+        if cands.iter().any(Vec::is_empty) {
+            return None;
+        }
+        // The first period, in steps of 1 % of the bound, that places.
+        (0..=STEPS).find_map(|k| self.place_cycle(&cands, t_bound + t_bound * k / 100))
+    }
+
+    /// Places the slots in a modulo table of `period`, in page order or
+    /// else with the slowest kinds (duplex) first, or `None`.
+    fn place_cycle(&self, cands: &[Vec<Arc<Candidate>>], period: u64) -> Option<Cycle> {
+        let m = cands.len();
+        let page: Vec<usize> = (0..m).collect();
+        let mut slow_first = page.clone();
+        slow_first.sort_by_key(|&j| std::cmp::Reverse(cands[j][0].tray_ns));
+        [page, slow_first]
+            .iter()
+            .find_map(|order| self.place_in_order(cands, period, order))
+    }
+
+    /// Places slot after slot in `order`, each at its earliest fit that
+    /// leaves the tray between its neighbours in page order (one output
+    /// spacing per slot not yet placed between them).
+    fn place_in_order(
+        &self,
+        cands: &[Vec<Arc<Candidate>>],
+        period: u64,
+        order: &[usize],
+    ) -> Option<Cycle> {
+        let m = cands.len();
+        let mut table = self.reservations.emptied();
+        let longest = cands.iter().flatten().map(|c| c.tray_ns).max().unwrap_or(0);
+        let copies = (longest / period.max(1) + 2) as i64;
+        // The shortest spacing at the tray: the output's last nip hold.
+        let spacing = cands
+            .iter()
+            .flatten()
+            .filter_map(|c| {
+                c.holds
+                    .iter()
+                    .max_by_key(|h| h.start)
+                    .map(|h| h.end - h.start)
+            })
+            .min()
+            .unwrap_or(1);
+        let mut placed: Vec<Option<Placed>> = vec![None; m];
+        for &j in order {
+            // Exit window from the nearest placed slots before and after j
+            // (cyclically, a copy one period away).
+            let before = (1..m).find_map(|d| {
+                let i = (j + m - d) % m;
+                let shift = if i < j { 0 } else { period };
+                placed[i].as_ref().map(|p| (p.2.checked_sub(shift), d))
+            });
+            let after = (1..m).find_map(|d| {
+                let i = (j + d) % m;
+                let shift = if i > j { 0 } else { period };
+                placed[i].as_ref().map(|p| (p.2 + shift, d))
+            });
+            let lo = match before {
+                Some((Some(e), d)) => e + 1 + (d as u64 - 1) * spacing,
+                Some((None, _)) => return None,
+                None => ORIGIN,
+            };
+            let hi = after.map(|(e, d)| e.saturating_sub((d as u64 - 1) * spacing));
+            let mut best: Option<(u64, u32, Vec<u64>, &Arc<Candidate>)> = None;
+            for c in &cands[j] {
+                let shifts = BuiltinPlanner::fit_in(&table, c, 0, lo.saturating_sub(c.tray_ns));
+                let done = shifts.last().copied().unwrap_or(0) + c.tray_ns;
+                if hi.is_some_and(|h| done >= h)
+                    || best.as_ref().is_some_and(|b| (b.0, b.1) <= (done, c.waste))
+                {
+                    continue;
+                }
+                let at: Vec<(u64, u64)> = c
+                    .hold_segs
+                    .iter()
+                    .map(|&(a, b)| (shifts[a], shifts[b]))
+                    .collect();
+                if Reservations::meets_own_copies(&c.compiled, &at, period) {
+                    continue;
+                }
+                best = Some((done, c.waste, shifts, c));
+            }
+            let (done, _, shifts, c) = best?;
+            for (h, &(a, b)) in c.compiled.iter().zip(&c.hold_segs) {
+                for q in -copies..=copies {
+                    let d = q * period as i64;
+                    let (sa, sb) = (shifts[a] as i64 + d, shifts[b] as i64 + d);
+                    table.commit_split(h, sa as u64, sb as u64);
+                }
+            }
+            placed[j] = Some((Arc::clone(c), shifts, done));
+        }
+        let placed: Vec<Placed> = placed.into_iter().collect::<Option<_>>()?;
+        // Page order within the cycle and into the next one.
+        let in_order = placed.windows(2).all(|w| w[0].2 < w[1].2);
+        if !in_order || placed[m - 1].2 >= placed[0].2 + period {
+            return None;
+        }
+        let feed0 = placed[0].1[0] as i64;
+        let slots = placed
+            .into_iter()
+            .map(|(c, s, _)| (c, s.iter().map(|&x| x as i64 - feed0).collect()))
+            .collect();
+        Some(Cycle {
+            period,
+            slots,
+            base: None,
+        })
+    }
+}
+
+impl BuiltinPlanner<'_> {
+    /// The cycle's candidate for `r` on its grid time (or fitted after it);
+    /// `None` when `r`'s job has no cycle.
+    pub(super) fn cyclic(&mut self, r: &SheetRequest) -> Option<Choice> {
+        let cycle = self.cycles.get(&r.id.job)?;
+        let (j, _) = cycle.slot(r.id.page);
+        let c = Arc::clone(&cycle.slots[j].0);
+        if !self.allowed_outputs(r).contains(&c.output) {
+            return None;
+        }
+        let order = self
+            .last_arrival
+            .get(&c.output)
+            .map_or(0, |&l| (l + 1).saturating_sub(c.tray_ns));
+        // On the grid exactly (every segment where the cycle put it) if the
+        // real reservations allow it; else the earliest fit after the grid.
+        let on_grid: Option<Vec<u64>> = cycle.target(r.id.page).and_then(|feed| {
+            let (j, _) = cycle.slot(r.id.page);
+            let rel = &cycle.slots[j].1;
+            let shifts: Option<Vec<u64>> = rel
+                .iter()
+                .map(|&x| u64::try_from(feed - rel[0] + x).ok())
+                .collect();
+            shifts
+        });
+        let exact = on_grid.filter(|sh| {
+            sh[0] >= r.release_ns
+                && sh[sh.len() - 1] >= order
+                && c.compiled
+                    .iter()
+                    .zip(&c.hold_segs)
+                    .all(|(h, &(a, b))| self.reservations.conflict_split(h, sh[a], sh[b]).is_none())
+        });
+        let shifts = match exact {
+            Some(sh) => sh,
+            None => {
+                let grid_last = on_grid_last(cycle, r.id.page).unwrap_or(0);
+                let t_min = r.release_ns.max(order).max(grid_last);
+                self.fit(&c, r.release_ns, t_min)
+            }
+        };
+        let choice = Choice {
+            candidate: c,
+            shifts,
+            evaluations: 1,
+            cut: false,
+        };
+        Some(choice)
+    }
+
+    /// Looks ahead at a whole job (its requests in page order, known when
+    /// it arrives): when the kinds of its sheets repeat, plans them on a
+    /// cycle (see [`cycle`]) instead of sheet by sheet.
+    pub fn anticipate(&mut self, job: &[SheetRequest]) {
+        let Some(p) = pattern(job) else { return };
+        if !job.iter().enumerate().all(|(i, r)| r.id.page == i) {
+            return;
+        }
+        let Some(&output) = self.allowed_outputs(&job[0]).first() else {
+            return;
+        };
+        let bound =
+            crate::bound::throughput_bound(self.path, job, self.config.min_gap_m, &self.avoid);
+        if !(bound.sheets_per_min.is_finite() && bound.sheets_per_min > 0.0) {
+            return;
+        }
+        let per_sheet = 60e9 / bound.sheets_per_min;
+        // Longer cycles leave more room to alternate engines and routes.
+        let mut best: Option<(f64, Cycle)> = None;
+        for slots in [4_usize, 8] {
+            let m = p * slots.div_ceil(p);
+            if job.len() < 2 * m || best.as_ref().is_some_and(|(_, c)| c.slots.len() == m) {
+                continue;
+            }
+            let t_bound = (m as f64 * per_sheet) as u64;
+            if let Some(c) = self.find_cycle(&job[..m], output, t_bound) {
+                let rate = c.period as f64 / m as f64;
+                if best.as_ref().is_none_or(|(r, _)| rate < *r) {
+                    best = Some((rate, c));
+                }
+            }
+        }
+        if let Some((_, mut c)) = best {
+            // Anchor the grid so that no sheet of the first cycle is due
+            // before its release (a duplex slot is fed before slot 0).
+            let base = (0..c.slots.len())
+                .map(|j| job[j].release_ns as i64 - c.slots[j].1[0])
+                .max();
+            c.base = base;
+            self.cycles.insert(job[0].id.job, c);
+        }
+    }
+}
+
+/// The grid time of the last segment of the job's `k`-th sheet.
+fn on_grid_last(cycle: &Cycle, k: usize) -> Option<u64> {
+    let feed = cycle.target(k)?;
+    let (j, _) = cycle.slot(k);
+    let rel = &cycle.slots[j].1;
+    u64::try_from(feed - rel[0] + rel[rel.len() - 1]).ok()
+}
