@@ -46,9 +46,24 @@
 //!    until its last is planned; a sheet waits (is planned later) while its
 //!    output is held by another job. Sheets of a job are planned in page
 //!    order and reach the tray in that order.
-//! 6. **Replanning.** [`Planner::replan`] keeps the sheets already fed,
+//! 6. **Cycles for repeating jobs** (modulo scheduling, [`BuiltinPlanner::anticipate`]).
+//!    A job's sheets are known when it arrives. When their kinds repeat
+//!    (period `p ≤ 16`) and no other job's sheets are released meanwhile,
+//!    the planner first places a cycle of `m = 4` or `8` slots (a multiple
+//!    of `p`) in a modulo reservation table, each slot at its earliest fit
+//!    between its neighbours' tray times and never meeting its own copies one
+//!    period on; the period starts at the throughput bound's and grows by 1 %
+//!    steps until the placement succeeds. Each sheet of the job then takes its
+//!    slot's candidate exactly on the cycle's grid when the real
+//!    reservations allow it, else at its earliest fit after the grid. Sheet
+//!    by sheet, earliest completion over-fills what later passes of the same
+//!    routes need (a duplex sheet's second pass meets the first passes of the
+//!    sheets fed after it) and the stream stalls for seconds; the cycle is a
+//!    steady state chosen with those passes in view.
+//! 7. **Replanning.** [`Planner::replan`] keeps the sheets already fed,
 //!    reports those in flight towards a failed module, and plans the rest
-//!    again with the failed modules removed from every route.
+//!    again with the failed modules removed from every route (sheet by sheet:
+//!    a re-plan forgets cycles).
 //!
 //! ## Guarantees and limits
 //!

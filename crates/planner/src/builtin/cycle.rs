@@ -30,7 +30,7 @@ const ORIGIN: u64 = 1_000_000_000_000;
 const STEPS: u64 = 64;
 
 /// Candidates per slot considered for the cycle.
-const CANDIDATES: usize = 32;
+const CANDIDATES: usize = 64;
 
 /// A slot placed in the modulo table: candidate, segment shifts, tray time.
 type Placed = (Arc<Candidate>, Vec<u64>, u64);

@@ -1,0 +1,123 @@
+//! Cyclic plans of repeating jobs on the PARC fixture: verified by the
+//! independent checker, in order, and (deterministically) at the figures
+//! the issue notes report; and the modulo self-collision test against a
+//! brute-force check.
+
+mod common;
+
+use common::{Job, requests};
+use planner::reserve::{Hold, Reservations, Resource};
+use planner::verify::verify;
+use planner::{BuiltinPlanner, PlannerConfig, SheetPlan, plan_stream, throughput_bound};
+use proptest::prelude::*;
+use topology::{Ink, PaperPath};
+
+fn parc() -> PaperPath {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    PaperPath::build(&spec).expect("valid fixture")
+}
+
+/// Sheets per minute leaving the tray over the second half of the job.
+fn steady_ppm(plans: &[SheetPlan]) -> f64 {
+    let mut done: Vec<u64> = plans.iter().map(|p| p.done_ns).collect();
+    done.sort_unstable();
+    let half = &done[done.len() / 2..];
+    (half.len() - 1) as f64 / ((half[half.len() - 1] - half[0]) as f64 * 1e-9) * 60.0
+}
+
+/// Plans one job of `sheets` released 10 per second; returns the plans,
+/// the verifier's findings and the steady throughput against the bound.
+fn plan_job(sheets: Vec<(Ink, Option<Ink>)>) -> (Vec<SheetPlan>, Vec<String>, f64, f64) {
+    let path = parc();
+    let job = Job {
+        sheets,
+        start_ms: 0.0,
+        spacing_ms: 100.0,
+    };
+    let reqs = requests(&[job], 0.2794);
+    let cfg = PlannerConfig {
+        max_evaluations: 16,
+        ..PlannerConfig::default()
+    };
+    let mut planner = BuiltinPlanner::new(&path, cfg.clone());
+    let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
+        .into_iter()
+        .map(|p| p.expect("every sheet planned"))
+        .collect();
+    let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
+    let bound = throughput_bound(&path, &reqs, cfg.min_gap_m, &[]).sheets_per_min;
+    (plans.clone(), findings, steady_ppm(&plans), bound)
+}
+
+fn in_page_order(plans: &[SheetPlan]) -> bool {
+    let mut by_page: Vec<&SheetPlan> = plans.iter().collect();
+    by_page.sort_by_key(|p| p.id.page);
+    by_page.windows(2).all(|w| w[0].done_ns < w[1].done_ns)
+}
+
+#[test]
+fn a_duplex_job_runs_at_the_inverters_bound() {
+    let (plans, findings, ppm, bound) = plan_job(vec![(Ink::Mono, Some(Ink::Mono)); 96]);
+    assert!(findings.is_empty(), "{findings:?}");
+    assert!(in_page_order(&plans));
+    // The cycle's period is the bound's (0.6794 s per sheet): 88.3 ppm.
+    assert!(
+        ppm >= 0.99 * bound,
+        "{ppm:.1} ppm against a bound of {bound:.1}"
+    );
+}
+
+#[test]
+fn the_mixed_job_follows_its_cycle_without_violations() {
+    use Ink::{Colour as C, Mono as M};
+    let pattern = [
+        (M, None),
+        (C, None),
+        (M, Some(M)),
+        (C, Some(M)),
+        (M, None),
+        (C, Some(C)),
+        (M, None),
+        (M, Some(C)),
+    ];
+    let sheets: Vec<_> = pattern.iter().copied().cycle().take(96).collect();
+    let (plans, findings, ppm, bound) = plan_job(sheets);
+    assert!(findings.is_empty(), "{findings:?}");
+    assert!(in_page_order(&plans));
+    // Sheet by sheet the planner reached 97 ppm here; on its cycle, 134.
+    assert!(
+        ppm >= 0.70 * bound,
+        "{ppm:.1} ppm against a bound of {bound:.1}"
+    );
+}
+
+/// Brute force: some pair of holds on conflicting resources overlaps when
+/// one of them is moved by `q · period`, `1 ≤ q ≤ 64`.
+fn brute(holds: &[Hold], period: u64) -> bool {
+    holds.iter().any(|a| {
+        holds.iter().any(|b| {
+            a.conflicts().contains(&b.resource)
+                && (1..=64u64).any(|q| b.start + q * period < a.end && a.start < b.end + q * period)
+        })
+    })
+}
+
+proptest! {
+    #[test]
+    fn own_copies_meet_iff_brute_force_finds_an_overlap(
+        raw in prop::collection::vec((0usize..3, 0u64..5_000, 1u64..3_000), 1..8),
+        period in 200u64..4_000,
+    ) {
+        let holds: Vec<Hold> = raw
+            .iter()
+            .map(|&(r, s, len)| Hold::new(Resource::Nip(0, r), s, s + len))
+            .collect();
+        let mut res = Reservations::default();
+        let compiled = res.compile(&holds);
+        let zero = vec![(0, 0); holds.len()];
+        prop_assert_eq!(
+            Reservations::meets_own_copies(&compiled, &zero, period),
+            brute(&holds, period)
+        );
+    }
+}
