@@ -84,7 +84,7 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     let (plans, findings, ppm, bound) = plan_job(sheets);
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // Sheet by sheet the planner reached 97 ppm here; on its cycle, 134.
+    // Sheet by sheet the planner reached 97 ppm here; on its cycle, 142.
     assert!(
         ppm >= 0.70 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"

@@ -5,8 +5,10 @@
 //! of `m` consecutive sheets and their feed offsets, such that the cycle
 //! repeated every `T` collides neither with itself nor with its own copies,
 //! and its sheets leave in page order, cycle after cycle. `T` starts at the
-//! throughput bound's period of `m` sheets and grows in small steps until a
-//! greedy placement of the slots in a modulo reservation table succeeds.
+//! throughput bound's period of `m` sheets and grows (4 % steps, then 1 %
+//! below the first success) until a greedy placement of the slots in a
+//! modulo reservation table succeeds, from any slot in page order or the
+//! slowest kinds first.
 //!
 //! Sheet-by-sheet greedy planning packs each sheet as early as it can and so
 //! over-fills resources that later passes of the same route need (a duplex
@@ -92,18 +94,30 @@ impl BuiltinPlanner<'_> {
         if cands.iter().any(Vec::is_empty) {
             return None;
         }
-        // The first period, in steps of 1 % of the bound, that places.
-        (0..=STEPS).find_map(|k| self.place_cycle(&cands, t_bound + t_bound * k / 100))
+        // The first period that places, in steps of 4 % of the bound, then
+        // refined by 1 % steps below it.
+        let at = |k: u64| t_bound + t_bound * k / 100;
+        let (coarse, found) = (0..=STEPS)
+            .step_by(4)
+            .find_map(|k| self.place_cycle(&cands, at(k)).map(|c| (k, c)))?;
+        (coarse.saturating_sub(3)..coarse)
+            .find_map(|k| self.place_cycle(&cands, at(k)))
+            .or(Some(found))
     }
 
-    /// Places the slots in a modulo table of `period`, in page order or
-    /// else with the slowest kinds (duplex) first, or `None`.
+    /// Places the slots in a modulo table of `period`, in page order from
+    /// some slot or else with the slowest kinds (duplex) first, or `None`.
     fn place_cycle(&self, cands: &[Vec<Arc<Candidate>>], period: u64) -> Option<Cycle> {
+        // Page order from each slot in turn (a cycle has no first sheet),
+        // then the slowest kinds first.
         let m = cands.len();
-        let page: Vec<usize> = (0..m).collect();
-        let mut slow_first = page.clone();
+        let mut orders: Vec<Vec<usize>> = (0..m)
+            .map(|r| (0..m).map(|k| (r + k) % m).collect())
+            .collect();
+        let mut slow_first: Vec<usize> = (0..m).collect();
         slow_first.sort_by_key(|&j| std::cmp::Reverse(cands[j][0].tray_ns));
-        [page, slow_first]
+        orders.push(slow_first);
+        orders
             .iter()
             .find_map(|order| self.place_in_order(cands, period, order))
     }
@@ -272,7 +286,14 @@ impl BuiltinPlanner<'_> {
         let mut best: Option<(f64, Cycle)> = None;
         for slots in [4_usize, 8] {
             let m = p * slots.div_ceil(p);
-            if job.len() < 2 * m || best.as_ref().is_some_and(|(_, c)| c.slots.len() == m) {
+            // Done once a cycle runs at the bound.
+            let at_bound = best
+                .as_ref()
+                .is_some_and(|(r, _)| *r <= per_sheet * 1.000_001);
+            if job.len() < 2 * m
+                || at_bound
+                || best.as_ref().is_some_and(|(_, c)| c.slots.len() == m)
+            {
                 continue;
             }
             let t_bound = (m as f64 * per_sheet) as u64;
