@@ -56,6 +56,8 @@ pub struct Outcome {
     pub plans: Vec<Result<SheetPlan, PlanError>>,
     /// Planning time per sheet, µs.
     pub times_us: Vec<f64>,
+    /// Jobs planned on a cycle: (job, sheets per cycle, period ns).
+    pub cycles: Vec<(usize, usize, u64)>,
 }
 
 /// Plans every sheet of `s`, timing each, under the rules of the machine
@@ -73,6 +75,7 @@ pub fn plan_all(s: &LoadedScenario, rules: Option<Arc<ImportedRules>>) -> Outcom
         requests,
         plans,
         times_us,
+        cycles: planner.cycles(),
     }
 }
 
@@ -99,6 +102,14 @@ struct SheetJson {
 }
 
 #[derive(Serialize)]
+struct CycleJson {
+    job: String,
+    sheets: usize,
+    period_s: f64,
+    ppm: f64,
+}
+
+#[derive(Serialize)]
 struct PlanJson {
     scenario: String,
     sheets: usize,
@@ -114,6 +125,7 @@ struct PlanJson {
     violations: usize,
     violation_list: Vec<String>,
     fallbacks: usize,
+    cycles: Vec<CycleJson>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pddl_plan: Option<PddlJson>,
     per_sheet: Vec<SheetJson>,
@@ -255,6 +267,20 @@ fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
         violations: violations.len(),
         violation_list: violations.into_iter().take(20).collect(),
         fallbacks: ok.iter().filter(|p| p.fallback).count(),
+        cycles: o
+            .cycles
+            .iter()
+            .map(|&(job, sheets, period)| CycleJson {
+                job: s
+                    .scenario
+                    .jobs
+                    .get(job)
+                    .map_or_else(|| job.to_string(), |j| j.id.clone()),
+                sheets,
+                period_s: period as f64 * 1e-9,
+                ppm: sheets as f64 / (period as f64 * 1e-9) * 60.0,
+            })
+            .collect(),
         pddl_plan: None,
         per_sheet,
     }
@@ -347,6 +373,13 @@ fn human(s: &LoadedScenario, r: &PlanJson) -> String {
         r.bound_limited_by,
         100.0 * r.throughput_ppm / r.throughput_bound_ppm.max(1e-9)
     );
+    for c in &r.cycles {
+        let _ = writeln!(
+            o,
+            "  cycle           job '{}': {} sheets every {:.3} s ({:.1} sheets/min)",
+            c.job, c.sheets, c.period_s, c.ppm
+        );
+    }
     let _ = writeln!(
         o,
         "  planning time   p50 {:.1} µs, p99 {:.1} µs, max {:.1} µs per sheet",

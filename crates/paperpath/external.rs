@@ -113,6 +113,7 @@ fn plan_external_with(
         requests,
         plans,
         times_us,
+        cycles: Vec::new(),
     })
 }
 

@@ -73,6 +73,17 @@ pub(super) fn pattern(sheets: &[SheetRequest]) -> Option<usize> {
 }
 
 impl BuiltinPlanner<'_> {
+    /// The jobs planned on a cycle: (job, sheets per cycle, period ns).
+    pub fn cycles(&self) -> Vec<(usize, usize, u64)> {
+        let mut out: Vec<_> = self
+            .cycles
+            .iter()
+            .map(|(&job, c)| (job, c.slots.len(), c.period))
+            .collect();
+        out.sort_unstable();
+        out
+    }
+
     /// Finds a cycle for `slots` (one request per slot, in page order)
     /// towards `output`, its period searched from `t_bound` up.
     pub(super) fn find_cycle(
