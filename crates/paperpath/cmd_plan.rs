@@ -208,12 +208,19 @@ fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
         .filter_map(|p| p.as_ref().err().map(|e| e.to_string()))
         .collect();
     let cfg = &s.scenario.planner;
-    let violations = planner::verify::verify(
+    // An imported machine shares lanes by its domain's rules (VAL checks them).
+    let sharing = if s.scenario.ipc.is_some() {
+        planner::verify::Sharing::Domain
+    } else {
+        planner::verify::Sharing::Fixture
+    };
+    let violations = planner::verify::verify_sharing(
         path,
         &o.requests,
         &ok,
         cfg.min_gap_mm * 1e-3,
         cfg.forward_only,
+        sharing,
     );
     let failed: Vec<usize> = s
         .scenario

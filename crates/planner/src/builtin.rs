@@ -302,7 +302,8 @@ impl<'p> BuiltinPlanner<'p> {
     /// lead reaching it until the trail passes it plus the gap; a director's
     /// lane from lead in to trail out plus the switch time (against its other
     /// lanes); an inverter whole; an engine's imaging for its image time; the
-    /// feeder for its feed interval; spaced or shared lanes (imports).
+    /// feeder for its feed interval; spaced or shared lanes (imports). On an
+    /// imported machine its domain's exact holds replace nips and directors.
     fn holds(&self, shape: &Shape) -> Vec<Hold> {
         let mut holds = Vec::new();
         for (i, leg) in shape.legs.iter().enumerate() {
@@ -317,7 +318,10 @@ impl<'p> BuiltinPlanner<'p> {
                 .map(|n| n.v_max)
                 .fold(f64::INFINITY, f64::min);
             let nip_gap = gap_ns(nominal.min(1e3));
-            for (k, nip) in lane.nips.iter().enumerate() {
+            // An imported machine's exact holds say what its domain lets
+            // lanes share: the fixture's nips and directors add nothing.
+            let exact = self.config.imported.is_some();
+            for (k, nip) in lane.nips.iter().enumerate().filter(|_| !exact) {
                 let at = shape.port_m[i] + nip.at_m;
                 let (s, e) = (shape.time_at(at), shape.time_at(at + shape.sheet_m));
                 holds.push(Hold::new(Resource::Nip(leg.lane, k), s, e + nip_gap));
@@ -325,6 +329,7 @@ impl<'p> BuiltinPlanner<'p> {
             let enter = shape.time_at(shape.port_m[i]);
             let leave = shape.time_at(shape.port_m[i + 1] + shape.sheet_m);
             match self.path.modules[m].kind {
+                ModuleKind::Director { .. } if exact => {}
                 ModuleKind::Director { switch_time_ms, .. } => {
                     let others = self.path.modules[m]
                         .lanes

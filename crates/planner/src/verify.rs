@@ -22,7 +22,19 @@ enum Held {
 /// Sample rate of the verifier's closed-loop reconstruction, Hz.
 const VERIFY_RATE_HZ: f64 = 2000.0;
 
-/// Checks `plans` against `requests`; returns one line per violation.
+/// Whose rules say which sheets may share a lane.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sharing {
+    /// The fixture's: a nip grips one sheet at a time (plus the gap), a
+    /// director switches only between sheets.
+    Fixture,
+    /// An imported machine's domain (its exact resource holds, checked by
+    /// the domain's own validator, VAL): nips and directors are not checked.
+    Domain,
+}
+
+/// Checks `plans` against `requests` under the fixture's sharing rules;
+/// returns one line per violation.
 pub fn verify(
     path: &PaperPath,
     requests: &[SheetRequest],
@@ -30,6 +42,26 @@ pub fn verify(
     min_gap_m: f64,
     forward_only: bool,
 ) -> Vec<String> {
+    verify_sharing(
+        path,
+        requests,
+        plans,
+        min_gap_m,
+        forward_only,
+        Sharing::Fixture,
+    )
+}
+
+/// [`verify`] under `sharing`'s rules for nips and directors.
+pub fn verify_sharing(
+    path: &PaperPath,
+    requests: &[SheetRequest],
+    plans: &[SheetPlan],
+    min_gap_m: f64,
+    forward_only: bool,
+    sharing: Sharing,
+) -> Vec<String> {
+    let fixture = sharing == Sharing::Fixture;
     let mut v = Vec::new();
     let by_id: HashMap<_, _> = plans.iter().map(|p| (p.id, p)).collect();
     if by_id.len() != plans.len() {
@@ -60,7 +92,7 @@ pub fn verify(
             // Half the planned gap: the reconstruction lands up to a sample
             // later than the plan's exact profile.
             let gap = 0.5 * min_gap_m / lane_speed(path, lane);
-            for (k, nip) in path.lanes[lane].nips.iter().enumerate() {
+            for (k, nip) in path.lanes[lane].nips.iter().enumerate().filter(|_| fixture) {
                 let (a, b) = (
                     time_at(&trajectory, start + nip.at_m),
                     time_at(&trajectory, start + nip.at_m + r.length_m),
@@ -76,7 +108,7 @@ pub fn verify(
                     .entry(Held::Module(m))
                     .or_default()
                     .push((enter, leave, name.clone())),
-                ModuleKind::Director { .. } => directors.entry(m).or_default().push((
+                ModuleKind::Director { .. } if fixture => directors.entry(m).or_default().push((
                     enter,
                     leave,
                     path.lanes[lane].index,
