@@ -64,7 +64,12 @@
 //! - **Nips**: synthetic, the fewest equally spaced ones with no gap over a
 //!   third of a Letter sheet ([`LETTER_THIRD_MM`]), at segment centres (so
 //!   the gap across a port is no longer either), each with
-//!   [`NIP_A_MAX_MPS2`] = 10 m/s² and [`NIP_V_MAX_MPS`] = 2 m/s.
+//!   [`NIP_A_MAX_MPS2`] = 100 m/s² and [`NIP_V_MAX_MPS`] = 2 m/s. The
+//!   domains have no acceleration: a feed action delivers the sheet in its
+//!   fixed time. A sheet fed from rest at 100 m/s² reaches the nominal 1 m/s
+//!   in 10 ms over 5 mm and so arrives 5 ms (50 ticks) after the domain's
+//!   time; at 10 m/s² it would be 50 ms late, more than the difference
+//!   between the domains' feed actions (500 and 899 ticks).
 //! - **Sheet size**: the domain's one `size_t` constant (`Letter`).
 //!
 //! ## What is lost (each import lists its own cases in `notes` and in the
@@ -135,8 +140,9 @@ pub use pddl_plan::{PddlPlan, SheetRun, Step, write_plan};
 pub const DEFAULT_TICK_MS: f64 = 0.1;
 /// Nominal sheet speed that turns transit times into lengths, m/s (= mm/ms).
 pub const NOMINAL_SPEED_MPS: f64 = 1.0;
-/// Peak acceleration of the synthetic nips, m/s².
-pub const NIP_A_MAX_MPS2: f64 = 10.0;
+/// Peak acceleration of the synthetic nips, m/s² (high: the domains'
+/// durations assume none; see the crate docs).
+pub const NIP_A_MAX_MPS2: f64 = 100.0;
 /// Peak speed of the synthetic nips, m/s.
 pub const NIP_V_MAX_MPS: f64 = 2.0;
 /// Longest gap between synthetic nips: a third of a Letter sheet, mm.
