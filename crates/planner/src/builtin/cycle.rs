@@ -5,8 +5,8 @@
 //! of `m` consecutive sheets and their feed offsets, such that the cycle
 //! repeated every `T` collides neither with itself nor with its own copies,
 //! and its sheets leave in page order, cycle after cycle. `T` starts at the
-//! throughput bound's period of `m` sheets and grows (4 % steps, then 1 %
-//! below the first success) until a greedy placement of the slots in a
+//! throughput bound's period of `m` sheets and grows (1 % steps to 8 %,
+//! then 4 % steps refined by 1 % below the first success) until a greedy placement of the slots in a
 //! modulo reservation table succeeds, from any slot in page order or the
 //! slowest kinds first.
 //!
@@ -105,13 +105,17 @@ impl BuiltinPlanner<'_> {
         if cands.iter().any(Vec::is_empty) {
             return None;
         }
-        // The first period that places, in steps of 4 % of the bound, then
-        // refined by 1 % steps below it.
+        // The first period that places: 1 % steps up to 8 % over the bound
+        // (placement is not monotone in the period), then 4 % steps refined
+        // by 1 % steps below the first success.
         let at = |k: u64| t_bound + t_bound * k / 100;
-        let (coarse, found) = (0..=STEPS)
+        if let Some(c) = (0..8).find_map(|k| self.place_cycle(&cands, at(k))) {
+            return Some(c);
+        }
+        let (coarse, found) = (8..=STEPS)
             .step_by(4)
             .find_map(|k| self.place_cycle(&cands, at(k)).map(|c| (k, c)))?;
-        (coarse.saturating_sub(3)..coarse)
+        (coarse.saturating_sub(3).max(8)..coarse)
             .find_map(|k| self.place_cycle(&cands, at(k)))
             .or(Some(found))
     }
