@@ -121,3 +121,34 @@ proptest! {
         );
     }
 }
+
+#[test]
+fn jobs_one_after_another_keep_their_order_on_cycles() {
+    // Job 1's sheets are released after job 0's last: both are planned on
+    // cycles, while job 0 is still printing when job 1 starts.
+    let path = parc();
+    let duplex = Job {
+        sheets: vec![(Ink::Mono, Some(Ink::Mono)); 24],
+        start_ms: 0.0,
+        spacing_ms: 100.0,
+    };
+    let simplex = Job {
+        sheets: vec![(Ink::Colour, None); 24],
+        start_ms: 3_000.0,
+        spacing_ms: 100.0,
+    };
+    let reqs = requests(&[duplex, simplex], 0.2794);
+    let cfg = PlannerConfig::default();
+    let mut planner = BuiltinPlanner::new(&path, cfg.clone());
+    let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
+        .into_iter()
+        .map(|p| p.expect("every sheet planned"))
+        .collect();
+    assert_eq!(planner.cycles().len(), 2, "both jobs repeat and run alone");
+    let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
+    assert!(findings.is_empty(), "{findings:?}");
+    for job in 0..2 {
+        let mine: Vec<SheetPlan> = plans.iter().filter(|p| p.id.job == job).cloned().collect();
+        assert!(in_page_order(&mine), "job {job}");
+    }
+}

@@ -6,9 +6,11 @@
 //! repeated every `T` collides neither with itself nor with its own copies,
 //! and its sheets leave in page order, cycle after cycle. `T` starts at the
 //! throughput bound's period of `m` sheets and grows (1 % steps to 8 %,
-//! then 4 % steps refined by 1 % below the first success) until a greedy placement of the slots in a
-//! modulo reservation table succeeds, from any slot in page order or the
-//! slowest kinds first.
+//! then 4 % steps refined by 1 % below the first success) until a greedy
+//! placement of the slots in a modulo reservation table succeeds, from any
+//! slot in page order or the slowest kinds first. The grid is anchored so
+//! that no sheet of the first cycle is due before its release, nor the first
+//! sheet at the tray before the sheets already planned to its output.
 //!
 //! Sheet-by-sheet greedy planning packs each sheet as early as it can and so
 //! over-fills resources that later passes of the same route need (a duplex
@@ -234,6 +236,9 @@ impl BuiltinPlanner<'_> {
     /// The cycle's candidate for `r` on its grid time (or fitted after it);
     /// `None` when `r`'s job has no cycle.
     pub(super) fn cyclic(&mut self, r: &SheetRequest) -> Option<Choice> {
+        if r.id.page == 0 {
+            self.anchor_after_tray(r.id.job);
+        }
         let cycle = self.cycles.get(&r.id.job)?;
         let (j, _) = cycle.slot(r.id.page);
         let c = Arc::clone(&cycle.slots[j].0);
@@ -327,6 +332,25 @@ impl BuiltinPlanner<'_> {
                 .max();
             c.base = base;
             self.cycles.insert(job[0].id.job, c);
+        }
+    }
+}
+
+impl BuiltinPlanner<'_> {
+    /// Moves the grid of `job` later, if need be, so that its first sheet
+    /// reaches the tray after the sheets already planned to its output.
+    fn anchor_after_tray(&mut self, job: usize) {
+        let Some(cycle) = self.cycles.get(&job) else {
+            return;
+        };
+        let (c0, rel0) = &cycle.slots[0];
+        let order = self
+            .last_arrival
+            .get(&c0.output)
+            .map_or(0, |&l| (l + 1).saturating_sub(c0.tray_ns)) as i64;
+        let need = order - rel0.last().copied().unwrap_or(0);
+        if let Some(cycle) = self.cycles.get_mut(&job) {
+            cycle.base = cycle.base.map(|b| b.max(need));
         }
     }
 }
