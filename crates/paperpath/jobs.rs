@@ -86,6 +86,7 @@ pub fn config(s: &LoadedScenario) -> PlannerConfig {
         laws: per_module,
         deadline: (p.deadline_us > 0).then_some((now_ns as fn() -> u64, p.deadline_us * 1000)),
         imported: None,
+        cycles: p.cycles,
         avoid: s
             .scenario
             .disturbances

@@ -59,7 +59,8 @@
 //!    by sheet, earliest completion over-fills what later passes of the same
 //!    routes need (a duplex sheet's second pass meets the first passes of the
 //!    sheets fed after it) and the stream stalls for seconds; the cycle is a
-//!    steady state chosen with those passes in view.
+//!    steady state chosen with those passes in view. `PlannerConfig::cycles`
+//!    (scenario `planner.cycles`) turns it off.
 //! 7. **Replanning.** [`Planner::replan`] keeps the sheets already fed,
 //!    reports those in flight towards a failed module, and plans the rest
 //!    again with the failed modules removed from every route (sheet by sheet:

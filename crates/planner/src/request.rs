@@ -52,6 +52,9 @@ pub struct PlannerConfig {
     /// Rules of an imported (PDDL) machine: exact resource holds per lane,
     /// engines that always print. `None` for native fixtures.
     pub imported: Option<std::sync::Arc<crate::imported::ImportedRules>>,
+    /// Plan a job whose sheets repeat on a cycle (modulo scheduling, see the
+    /// crate docs) when it has the printer to itself.
+    pub cycles: bool,
 }
 
 /// The law a module's transfers use.
@@ -78,6 +81,7 @@ impl Default for PlannerConfig {
             deadline: None,
             avoid: Vec::new(),
             imported: None,
+            cycles: true,
         }
     }
 }

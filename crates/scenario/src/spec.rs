@@ -236,6 +236,10 @@ pub struct PlannerSection {
     pub forward_only: bool,
     /// Minimum gap between consecutive sheets, mm. Default: 20.
     pub min_gap_mm: f64,
+    /// Plan a job whose sheets repeat a pattern on a cycle found when it
+    /// arrives (modulo scheduling), when no other job's sheets are released
+    /// meanwhile; else sheet by sheet. Default: true.
+    pub cycles: bool,
 }
 
 impl Default for PlannerSection {
@@ -245,6 +249,7 @@ impl Default for PlannerSection {
             max_evaluations: 16,
             forward_only: true,
             min_gap_mm: 20.0,
+            cycles: true,
         }
     }
 }

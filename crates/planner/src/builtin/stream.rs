@@ -33,7 +33,7 @@ pub fn plan_stream_timed(
                    results: &mut Vec<Option<Result<SheetPlan, PlanError>>>| {
         let t = clock();
         let r = &requests[i];
-        if r.id.page == 0 {
+        if r.id.page == 0 && planner.config.cycles {
             // A job is known whole when it arrives: look ahead at it, if it
             // has the printer to itself (no other job's sheets released
             // while its own are).
