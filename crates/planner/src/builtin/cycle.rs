@@ -60,10 +60,16 @@ impl Cycle {
         (k % m, (k / m) as i64)
     }
 
-    /// Grid time of the job's `k`-th sheet's feed, if the grid is anchored.
-    pub fn target(&self, k: usize) -> Option<i64> {
+    /// Grid times of the job's `k`-th sheet's segments (feed first), if the
+    /// grid is anchored and they are not before time zero.
+    pub fn grid(&self, k: usize) -> Option<Vec<u64>> {
         let (j, q) = self.slot(k);
-        Some(self.base? + q * self.period as i64 + self.slots[j].1[0])
+        let feed0 = self.base? + q * self.period as i64;
+        self.slots[j]
+            .1
+            .iter()
+            .map(|&x| u64::try_from(feed0 + x).ok())
+            .collect()
     }
 }
 
@@ -251,15 +257,8 @@ impl BuiltinPlanner<'_> {
             .map_or(0, |&l| (l + 1).saturating_sub(c.tray_ns));
         // On the grid exactly (every segment where the cycle put it) if the
         // real reservations allow it; else the earliest fit after the grid.
-        let on_grid: Option<Vec<u64>> = cycle.target(r.id.page).and_then(|feed| {
-            let (j, _) = cycle.slot(r.id.page);
-            let rel = &cycle.slots[j].1;
-            let shifts: Option<Vec<u64>> = rel
-                .iter()
-                .map(|&x| u64::try_from(feed - rel[0] + x).ok())
-                .collect();
-            shifts
-        });
+        let on_grid = cycle.grid(r.id.page);
+        let grid_last = on_grid.as_ref().and_then(|sh| sh.last().copied());
         let exact = on_grid.filter(|sh| {
             sh[0] >= r.release_ns
                 && sh[sh.len() - 1] >= order
@@ -271,8 +270,7 @@ impl BuiltinPlanner<'_> {
         let shifts = match exact {
             Some(sh) => sh,
             None => {
-                let grid_last = on_grid_last(cycle, r.id.page).unwrap_or(0);
-                let t_min = r.release_ns.max(order).max(grid_last);
+                let t_min = r.release_ns.max(order).max(grid_last.unwrap_or(0));
                 self.fit(&c, r.release_ns, t_min)
             }
         };
@@ -353,12 +351,4 @@ impl BuiltinPlanner<'_> {
             cycle.base = cycle.base.map(|b| b.max(need));
         }
     }
-}
-
-/// The grid time of the last segment of the job's `k`-th sheet.
-fn on_grid_last(cycle: &Cycle, k: usize) -> Option<u64> {
-    let feed = cycle.target(k)?;
-    let (j, _) = cycle.slot(k);
-    let rel = &cycle.slots[j].1;
-    u64::try_from(feed - rel[0] + rel[rel.len() - 1]).ok()
 }
