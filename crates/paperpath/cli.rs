@@ -77,10 +77,14 @@ paperpath check scenarios/default.ron --set 'jobs[0].sheets=Uniform(count: 40, f
     /// single-module transfer checked by the closed-form tests. Reports
     /// makespan, steady-state throughput against the topology's bound,
     /// planning time per sheet, output order and violations (an
-    /// independent check; must be 0).
+    /// independent check; must be 0). A job whose sheets repeat a pattern,
+    /// released while no other job's are, is planned on a cycle found when
+    /// it arrives (reported as `cycle`; `--set planner.cycles=false` plans
+    /// it sheet by sheet).
     #[command(
         after_help = "Examples:\n  paperpath plan\n  paperpath plan scenarios/line-simplex.ron --json\n  \
-paperpath plan --set 'jobs[0].sheets=Uniform(count: 200, front: Mono)'"
+paperpath plan --set 'jobs[0].sheets=Uniform(count: 200, front: Mono)'\n  \
+paperpath plan scenarios/mixed-long.ron --set planner.cycles=false"
     )]
     Plan(crate::cmd_plan::PlanArgs),
     /// Import an IPC-2008 PARC printer domain (and problem) as fixture (and scenario).
