@@ -48,8 +48,10 @@
 //!    order and reach the tray in that order.
 //! 6. **Cycles for repeating jobs** (modulo scheduling, [`BuiltinPlanner::anticipate`]).
 //!    A job's sheets are known when it arrives. When their kinds repeat
-//!    (period `p ≤ 16`) and no other job's sheets are released meanwhile,
-//!    the planner first places a cycle of `m = 4` or `8` slots (a multiple
+//!    (period `p ≤ 16`) and no other job's sheets are released meanwhile
+//!    (or, mid-job, from the page at which every other job's sheets are
+//!    planned: then for the rest of the job, its grid moved past the sheets
+//!    still in flight), the planner first places a cycle of `m = 4` or `8` slots (a multiple
 //!    of `p`) in a modulo reservation table, each slot at its earliest fit
 //!    between its neighbours' tray times and never meeting its own copies one
 //!    period on; the period starts at the throughput bound's and grows by 1 %

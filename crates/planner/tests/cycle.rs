@@ -152,3 +152,48 @@ fn jobs_one_after_another_keep_their_order_on_cycles() {
         assert!(in_page_order(&mine), "job {job}");
     }
 }
+
+#[test]
+fn a_job_goes_on_a_cycle_once_it_has_the_printer_to_itself() {
+    // Job 1 (colour simplex) is released while job 0 (duplex) starts: job 0
+    // is planned sheet by sheet until job 1 is planned, then on a cycle.
+    let path = parc();
+    let duplex = Job {
+        sheets: vec![(Ink::Mono, Some(Ink::Mono)); 64],
+        start_ms: 0.0,
+        spacing_ms: 100.0,
+    };
+    let simplex = Job {
+        sheets: vec![(Ink::Colour, None); 8],
+        start_ms: 200.0,
+        spacing_ms: 100.0,
+    };
+    let reqs = requests(&[duplex, simplex], 0.2794);
+    let run = |cycles: bool| {
+        let cfg = PlannerConfig {
+            cycles,
+            ..PlannerConfig::default()
+        };
+        let mut planner = BuiltinPlanner::new(&path, cfg.clone());
+        let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
+            .into_iter()
+            .map(|p| p.expect("every sheet planned"))
+            .collect();
+        let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
+        assert!(findings.is_empty(), "{findings:?}");
+        for job in 0..2 {
+            let mine: Vec<SheetPlan> = plans.iter().filter(|p| p.id.job == job).cloned().collect();
+            assert!(in_page_order(&mine), "job {job}");
+        }
+        let duplex: Vec<SheetPlan> = plans.iter().filter(|p| p.id.job == 0).cloned().collect();
+        (planner.cycles(), steady_ppm(&duplex))
+    };
+    let (cycles, on_cycle) = run(true);
+    assert_eq!(cycles.iter().map(|c| c.0).collect::<Vec<_>>(), [0]);
+    let (none, sheet_by_sheet) = run(false);
+    assert!(none.is_empty());
+    assert!(
+        on_cycle > sheet_by_sheet,
+        "{on_cycle:.1} ppm on the cycle, {sheet_by_sheet:.1} sheet by sheet"
+    );
+}

@@ -10,7 +10,9 @@
 //! placement of the slots in a modulo reservation table succeeds, from any
 //! slot in page order or the slowest kinds first. The grid is anchored so
 //! that no sheet of the first cycle is due before its release, nor the first
-//! sheet at the tray before the sheets already planned to its output.
+//! sheet at the tray before the sheets already planned to its output, nor
+//! any sheet of the first cycles on a resource a planned sheet still holds
+//! (a cycle may start mid-job, once the job has the printer to itself).
 //!
 //! Sheet-by-sheet greedy planning packs each sheet as early as it can and so
 //! over-fills resources that later passes of the same route need (a duplex
@@ -51,19 +53,22 @@ pub(super) struct Cycle {
     /// is due before its release. The grid never moves: a sheet that cannot
     /// be placed on it is fitted as early as it can after it.
     pub base: Option<i64>,
+    /// The job's first page on the cycle (slot 0 of cycle 0): 0, or the
+    /// page from which the job has the printer to itself.
+    pub start: usize,
 }
 
 impl Cycle {
-    /// Slot and cycle number of the job's `k`-th sheet.
-    pub fn slot(&self, k: usize) -> (usize, i64) {
-        let m = self.slots.len();
-        (k % m, (k / m) as i64)
+    /// Slot and cycle number of the job's `k`-th sheet, if it is on the cycle.
+    pub fn slot(&self, k: usize) -> Option<(usize, i64)> {
+        let (m, k) = (self.slots.len(), k.checked_sub(self.start)?);
+        Some((k % m, (k / m) as i64))
     }
 
     /// Grid times of the job's `k`-th sheet's segments (feed first), if the
     /// grid is anchored and they are not before time zero.
     pub fn grid(&self, k: usize) -> Option<Vec<u64>> {
-        let (j, q) = self.slot(k);
+        let (j, q) = self.slot(k)?;
         let feed0 = self.base? + q * self.period as i64;
         self.slots[j]
             .1
@@ -234,6 +239,7 @@ impl BuiltinPlanner<'_> {
             period,
             slots,
             base: None,
+            start: 0,
         })
     }
 }
@@ -242,11 +248,13 @@ impl BuiltinPlanner<'_> {
     /// The cycle's candidate for `r` on its grid time (or fitted after it);
     /// `None` when `r`'s job has no cycle.
     pub(super) fn cyclic(&mut self, r: &SheetRequest) -> Option<Choice> {
-        if r.id.page == 0 {
+        let start = self.cycles.get(&r.id.job)?.start;
+        if r.id.page == start {
             self.anchor_after_tray(r.id.job);
+            self.anchor_clear(r.id.job);
         }
         let cycle = self.cycles.get(&r.id.job)?;
-        let (j, _) = cycle.slot(r.id.page);
+        let (j, _) = cycle.slot(r.id.page)?;
         let c = Arc::clone(&cycle.slots[j].0);
         if !self.allowed_outputs(r).contains(&c.output) {
             return None;
@@ -284,11 +292,13 @@ impl BuiltinPlanner<'_> {
     }
 
     /// Looks ahead at a whole job (its requests in page order, known when
-    /// it arrives): when the kinds of its sheets repeat, plans them on a
-    /// cycle (see [`cycle`]) instead of sheet by sheet.
+    /// it arrives), or at the rest of it from the page at which it has the
+    /// printer to itself: when the kinds of these sheets repeat, plans them
+    /// on a cycle (see [`cycle`]) instead of sheet by sheet.
     pub fn anticipate(&mut self, job: &[SheetRequest]) {
         let Some(p) = pattern(job) else { return };
-        if !job.iter().enumerate().all(|(i, r)| r.id.page == i) {
+        let start = job[0].id.page;
+        if !job.iter().enumerate().all(|(i, r)| r.id.page == start + i) {
             return;
         }
         let Some(&output) = self.allowed_outputs(&job[0]).first() else {
@@ -329,6 +339,7 @@ impl BuiltinPlanner<'_> {
                 .map(|j| job[j].release_ns as i64 - c.slots[j].1[0])
                 .max();
             c.base = base;
+            c.start = start;
             self.cycles.insert(job[0].id.job, c);
         }
     }
@@ -349,6 +360,57 @@ impl BuiltinPlanner<'_> {
         let need = order - rel0.last().copied().unwrap_or(0);
         if let Some(cycle) = self.cycles.get_mut(&job) {
             cycle.base = cycle.base.map(|b| b.max(need));
+        }
+    }
+}
+
+/// Moves of the grid tried by [`BuiltinPlanner::anchor_clear`].
+const CLEAR_MOVES: usize = 512;
+
+impl BuiltinPlanner<'_> {
+    /// Moves the grid of `job` later, if need be, until its first cycles
+    /// (those that could meet a sheet already planned) fit the real
+    /// reservations exactly: a cycle started mid-job would otherwise meet
+    /// the sheets still in flight, and every sheet after the first one
+    /// pushed off the grid would follow it off (the tray keeps page order).
+    fn anchor_clear(&mut self, job: usize) {
+        let Some(cycle) = self.cycles.get(&job) else {
+            return;
+        };
+        let Some(mut base) = cycle.base else { return };
+        let horizon = self.committed.iter().map(|(_, p, _)| p.done_ns).max();
+        let Some(horizon) = horizon else { return };
+        let period = cycle.period.max(1) as i64;
+        // The earliest segment of a cycle, relative to slot 0's feed.
+        let first = cycle
+            .slots
+            .iter()
+            .flat_map(|(_, rel)| rel.iter().copied())
+            .min()
+            .unwrap_or(0);
+        'moves: for _ in 0..CLEAR_MOVES {
+            // Cycles starting before the last planned sheet is done.
+            let cycles = ((horizon as i64 - base - first).max(0) / period + 1).min(64);
+            for q in 0..cycles {
+                for (c, rel) in &cycle.slots {
+                    let at = |k: usize| u64::try_from(base + q * period + rel[k]).ok();
+                    for (h, &(a, b)) in c.compiled.iter().zip(&c.hold_segs) {
+                        let (Some(sa), Some(sb)) = (at(a), at(b)) else {
+                            base += period;
+                            continue 'moves;
+                        };
+                        if let Some(end) = self.reservations.conflict_split(h, sa, sb) {
+                            let (start, _) = Reservations::span(h);
+                            base += (end as i64 - (start + sa) as i64).max(1);
+                            continue 'moves;
+                        }
+                    }
+                }
+            }
+            break;
+        }
+        if let Some(cycle) = self.cycles.get_mut(&job) {
+            cycle.base = Some(base);
         }
     }
 }

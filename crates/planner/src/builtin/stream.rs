@@ -28,11 +28,36 @@ pub fn plan_stream_timed(
     let mut results: Vec<Option<Result<SheetPlan, PlanError>>> = vec![None; requests.len()];
     let mut waiting: Vec<usize> = Vec::new();
     let mut job_next: HashMap<usize, usize> = HashMap::new();
+    // Sheets not yet planned, per job and in all; jobs looked at mid-job.
+    let mut unplanned: HashMap<usize, usize> = HashMap::new();
+    for r in requests {
+        *unplanned.entry(r.id.job).or_insert(0) += 1;
+    }
+    let mut unplanned_all = requests.len();
+    let mut looked: Vec<usize> = Vec::new();
     let mut run = |i: usize,
                    planner: &mut BuiltinPlanner<'_>,
                    results: &mut Vec<Option<Result<SheetPlan, PlanError>>>| {
         let t = clock();
         let r = &requests[i];
+        let mine = unplanned.get(&r.id.job).copied().unwrap_or(0);
+        if r.id.page > 0
+            && planner.config.cycles
+            && unplanned_all == mine
+            && !planner.cycles.contains_key(&r.id.job)
+            && !looked.contains(&r.id.job)
+        {
+            // Every other job is planned: from this page on the job has
+            // the printer to itself, so look ahead at the rest of it.
+            looked.push(r.id.job);
+            let mut rest: Vec<SheetRequest> = requests
+                .iter()
+                .filter(|q| q.id.job == r.id.job && q.id.page >= r.id.page)
+                .cloned()
+                .collect();
+            rest.sort_by_key(|q| q.id.page);
+            planner.anticipate(&rest);
+        }
         if r.id.page == 0 && planner.config.cycles {
             // A job is known whole when it arrives: look ahead at it, if it
             // has the printer to itself (no other job's sheets released
@@ -54,6 +79,10 @@ pub fn plan_stream_timed(
         }
         results[i] = Some(planner.plan(r));
         times[i] = clock().saturating_sub(t);
+        unplanned_all -= 1;
+        if let Some(n) = unplanned.get_mut(&r.id.job) {
+            *n -= 1;
+        }
     };
     for i in order {
         waiting.push(i);
