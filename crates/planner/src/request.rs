@@ -44,8 +44,10 @@ pub struct PlannerConfig {
     /// Law per module, chosen by the caller from the scenario.
     pub laws: Vec<LawChoice>,
     /// Wall-clock deadline per sheet: a clock (ns) and the budget (ns). When
-    /// the budget passes, the best candidate so far is taken. Plans then
-    /// depend on machine speed, so it is off (`None`) unless asked for.
+    /// the budget passes, the best candidate so far is taken; a cycle search
+    /// (at the sheet that starts a cycled job) stops at the next placement,
+    /// with the best cycle so far or none. Plans then depend on machine
+    /// speed, so it is off (`None`) unless asked for.
     pub deadline: Option<(fn() -> u64, u64)>,
     /// Modules out of service: no route enters them.
     pub avoid: Vec<usize>,

@@ -197,3 +197,41 @@ fn a_job_goes_on_a_cycle_once_it_has_the_printer_to_itself() {
         "{on_cycle:.1} ppm on the cycle, {sheet_by_sheet:.1} sheet by sheet"
     );
 }
+
+/// A clock that runs a second per reading: every deadline has passed.
+fn racing_clock() -> u64 {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static NOW: AtomicU64 = AtomicU64::new(0);
+    NOW.fetch_add(1_000_000_000, Ordering::Relaxed)
+}
+
+#[test]
+fn a_passed_deadline_stops_the_cycle_search_and_plans_sheet_by_sheet() {
+    let path = parc();
+    let job = Job {
+        sheets: vec![(Ink::Mono, Some(Ink::Mono)); 24],
+        start_ms: 0.0,
+        spacing_ms: 100.0,
+    };
+    let reqs = requests(&[job], 0.2794);
+    for (deadline, cycles) in [(None, 1), (Some((racing_clock as fn() -> u64, 1)), 0)] {
+        let cfg = PlannerConfig {
+            deadline,
+            ..PlannerConfig::default()
+        };
+        let mut planner = BuiltinPlanner::new(&path, cfg.clone());
+        let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
+            .into_iter()
+            .map(|p| p.expect("every sheet planned"))
+            .collect();
+        assert_eq!(
+            planner.cycles().len(),
+            cycles,
+            "deadline {:?}",
+            deadline.is_some()
+        );
+        let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
+        assert!(findings.is_empty(), "{findings:?}");
+        assert!(in_page_order(&plans));
+    }
+}

@@ -222,7 +222,9 @@ pub struct LawsByClass {
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerSection {
     /// Wall-clock planning deadline per sheet, µs; past it the best route
-    /// found so far is taken. Plans then depend on machine speed, so it is
+    /// found so far is taken (and a job's cycle search, counted in its first
+    /// sheet, stops with the best cycle so far or none). Plans then depend
+    /// on machine speed, so it is
     /// off by default (0); `max_evaluations` is the deterministic deadline.
     /// Default: 0.
     pub deadline_us: u64,

@@ -38,6 +38,23 @@ const STEPS: u64 = 64;
 /// Candidates per slot considered for the cycle.
 const CANDIDATES: usize = 64;
 
+/// The wall-clock planning deadline, if the configuration sets one: the
+/// cycle search at a job's arrival counts as that sheet's planning, so past
+/// the deadline it takes the best cycle found so far, or none.
+#[derive(Clone, Copy)]
+pub(super) struct Deadline(Option<(fn() -> u64, u64, u64)>);
+
+impl Deadline {
+    fn start(deadline: Option<(fn() -> u64, u64)>) -> Self {
+        Deadline(deadline.map(|(clock, budget)| (clock, clock(), budget)))
+    }
+
+    fn passed(&self) -> bool {
+        self.0
+            .is_some_and(|(clock, t0, budget)| clock().saturating_sub(t0) > budget)
+    }
+}
+
 /// A slot placed in the modulo table: candidate, segment shifts, tray time.
 type Placed = (Arc<Candidate>, Vec<u64>, u64);
 
@@ -104,6 +121,7 @@ impl BuiltinPlanner<'_> {
         slots: &[SheetRequest],
         output: ModuleIx,
         t_bound: u64,
+        deadline: Deadline,
     ) -> Option<Cycle> {
         // The quickest candidates of each slot (they are sorted by route time).
         let cands: Vec<Vec<Arc<Candidate>>> = slots
@@ -121,21 +139,28 @@ impl BuiltinPlanner<'_> {
         // The first period that places: 1 % steps up to 8 % over the bound
         // (placement is not monotone in the period), then 4 % steps refined
         // by 1 % steps below the first success.
+        // Past the deadline no further placement is tried.
         let at = |k: u64| t_bound + t_bound * k / 100;
-        if let Some(c) = (0..8).find_map(|k| self.place_cycle(&cands, at(k))) {
+        let place = |k: u64| self.place_cycle(&cands, at(k), deadline);
+        if let Some(c) = (0..8).find_map(place) {
             return Some(c);
         }
         let (coarse, found) = (8..=STEPS)
             .step_by(4)
-            .find_map(|k| self.place_cycle(&cands, at(k)).map(|c| (k, c)))?;
+            .find_map(|k| place(k).map(|c| (k, c)))?;
         (coarse.saturating_sub(3).max(8)..coarse)
-            .find_map(|k| self.place_cycle(&cands, at(k)))
+            .find_map(place)
             .or(Some(found))
     }
 
     /// Places the slots in a modulo table of `period`, in page order from
     /// some slot or else with the slowest kinds (duplex) first, or `None`.
-    fn place_cycle(&self, cands: &[Vec<Arc<Candidate>>], period: u64) -> Option<Cycle> {
+    fn place_cycle(
+        &self,
+        cands: &[Vec<Arc<Candidate>>],
+        period: u64,
+        deadline: Deadline,
+    ) -> Option<Cycle> {
         // Page order from each slot in turn (a cycle has no first sheet),
         // then the slowest kinds first.
         let m = cands.len();
@@ -147,6 +172,7 @@ impl BuiltinPlanner<'_> {
         orders.push(slow_first);
         orders
             .iter()
+            .take_while(|_| !deadline.passed())
             .find_map(|order| self.place_in_order(cands, period, order))
     }
 
@@ -310,6 +336,7 @@ impl BuiltinPlanner<'_> {
             return;
         }
         let per_sheet = 60e9 / bound.sheets_per_min;
+        let deadline = Deadline::start(self.config.deadline);
         // Longer cycles leave more room to alternate engines and routes.
         let mut best: Option<(f64, Cycle)> = None;
         for slots in [4_usize, 8] {
@@ -325,7 +352,7 @@ impl BuiltinPlanner<'_> {
                 continue;
             }
             let t_bound = (m as f64 * per_sheet) as u64;
-            if let Some(c) = self.find_cycle(&job[..m], output, t_bound) {
+            if let Some(c) = self.find_cycle(&job[..m], output, t_bound, deadline) {
                 let rate = c.period as f64 / m as f64;
                 if best.as_ref().is_none_or(|(r, _)| rate < *r) {
                     best = Some((rate, c));
