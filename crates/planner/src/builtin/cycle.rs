@@ -42,16 +42,28 @@ const CANDIDATES: usize = 64;
 /// cycle search at a job's arrival counts as that sheet's planning, so past
 /// the deadline it takes the best cycle found so far, or none.
 #[derive(Clone, Copy)]
-pub(super) struct Deadline(Option<(fn() -> u64, u64, u64)>);
+pub(super) struct Deadline(Option<Started>);
+
+/// A clock (ns), the time read at the start, and the budget (ns).
+#[derive(Clone, Copy)]
+struct Started {
+    clock: fn() -> u64,
+    t0: u64,
+    budget: u64,
+}
 
 impl Deadline {
     fn start(deadline: Option<(fn() -> u64, u64)>) -> Self {
-        Deadline(deadline.map(|(clock, budget)| (clock, clock(), budget)))
+        Deadline(deadline.map(|(clock, budget)| Started {
+            clock,
+            t0: clock(),
+            budget,
+        }))
     }
 
     fn passed(&self) -> bool {
         self.0
-            .is_some_and(|(clock, t0, budget)| clock().saturating_sub(t0) > budget)
+            .is_some_and(|s| (s.clock)().saturating_sub(s.t0) > s.budget)
     }
 }
 
