@@ -97,6 +97,12 @@ impl<'p> BuiltinPlanner<'p> {
         }
     }
 
+    /// Turns cycle planning on or off from now on (for jobs not yet on a
+    /// cycle and for re-plans); see `PlannerConfig::cycles`.
+    pub fn set_cycles(&mut self, on: bool) {
+        self.config.cycles = on;
+    }
+
     /// Plans committed so far, in planning order.
     pub fn plans(&self) -> impl Iterator<Item = &SheetPlan> {
         self.committed.iter().map(|(_, p, _)| p)
@@ -580,9 +586,12 @@ impl Planner for BuiltinPlanner<'_> {
             }
             fresh.committed.push((r, plan, holds));
         }
-        for mut r in pending {
+        for r in &mut pending {
             // Nothing not yet fed can be fed before now.
             r.release_ns = r.release_ns.max(now_ns + 1);
+        }
+        fresh.anticipate_pending(&mut pending);
+        for r in pending {
             match fresh.plan(&r) {
                 Ok(p) => report.replanned.push(p),
                 Err(e) => report.unserved.push((r.id, e.to_string())),

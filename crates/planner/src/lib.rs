@@ -65,8 +65,10 @@
 //!    (scenario `planner.cycles`) turns it off.
 //! 7. **Replanning.** [`Planner::replan`] keeps the sheets already fed,
 //!    reports those in flight towards a failed module, and plans the rest
-//!    again with the failed modules removed from every route (sheet by sheet:
-//!    a re-plan forgets cycles).
+//!    again with the failed modules removed from every route: on a new cycle
+//!    when they are all of one repeating job (found without the failed
+//!    modules, its grid after the sheets in flight), else sheet by sheet (a
+//!    re-plan forgets the cycles of jobs whose sheets are not among them).
 //!
 //! ## Guarantees and limits
 //!

@@ -8,7 +8,7 @@ mod common;
 use common::{Job, requests};
 use planner::reserve::{Hold, Reservations, Resource};
 use planner::verify::verify;
-use planner::{BuiltinPlanner, PlannerConfig, SheetPlan, plan_stream, throughput_bound};
+use planner::{BuiltinPlanner, Planner, PlannerConfig, SheetPlan, plan_stream, throughput_bound};
 use proptest::prelude::*;
 use topology::{Ink, PaperPath};
 
@@ -234,4 +234,45 @@ fn a_passed_deadline_stops_the_cycle_search_and_plans_sheet_by_sheet() {
         assert!(findings.is_empty(), "{findings:?}");
         assert!(in_page_order(&plans));
     }
+}
+
+#[test]
+fn a_replan_puts_the_rest_of_a_job_back_on_a_cycle() {
+    // Half-way through a duplex job on its cycle, a re-plan (nothing failed)
+    // plans the sheets not yet fed again: on a new cycle, anchored after the
+    // sheets in flight, and sooner done than sheet by sheet.
+    let path = parc();
+    let job = Job {
+        sheets: vec![(Ink::Mono, Some(Ink::Mono)); 48],
+        start_ms: 0.0,
+        spacing_ms: 100.0,
+    };
+    let reqs = requests(&[job], 0.2794);
+    let last_done = |cycles: bool| {
+        let cfg = PlannerConfig::default();
+        let mut planner = BuiltinPlanner::new(&path, cfg.clone());
+        let before: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
+            .into_iter()
+            .map(|p| p.expect("every sheet planned"))
+            .collect();
+        assert_eq!(planner.cycles().len(), 1);
+        let now = before[24].feed_ns - 1;
+        planner.set_cycles(cycles);
+        let report = planner.replan(now, &[]);
+        assert!(report.unserved.is_empty(), "{:?}", report.unserved);
+        assert_eq!(report.replanned.len(), 24);
+        assert_eq!(planner.cycles().len(), usize::from(cycles));
+        let after: Vec<SheetPlan> = planner.plans().cloned().collect();
+        assert_eq!(after.len(), 48);
+        let findings = verify(&path, &reqs, &after, cfg.min_gap_m, cfg.forward_only);
+        assert!(findings.is_empty(), "{findings:?}");
+        assert!(in_page_order(&after));
+        assert!(report.replanned.iter().all(|p| p.feed_ns > now));
+        after.iter().map(|p| p.done_ns).max().unwrap_or(0)
+    };
+    let (on_cycle, sheet_by_sheet) = (last_done(true), last_done(false));
+    assert!(
+        on_cycle < sheet_by_sheet,
+        "last sheet done at {on_cycle} ns on a cycle, {sheet_by_sheet} ns sheet by sheet"
+    );
 }

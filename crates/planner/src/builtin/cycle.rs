@@ -332,7 +332,7 @@ impl BuiltinPlanner<'_> {
     /// Looks ahead at a whole job (its requests in page order, known when
     /// it arrives), or at the rest of it from the page at which it has the
     /// printer to itself: when the kinds of these sheets repeat, plans them
-    /// on a cycle (see [`cycle`]) instead of sheet by sheet.
+    /// on a cycle (modulo scheduling; see the crate docs) instead of sheet by sheet.
     pub fn anticipate(&mut self, job: &[SheetRequest]) {
         let Some(p) = pattern(job) else { return };
         let start = job[0].id.page;
@@ -451,5 +451,22 @@ impl BuiltinPlanner<'_> {
         if let Some(cycle) = self.cycles.get_mut(&job) {
             cycle.base = Some(base);
         }
+    }
+}
+
+impl BuiltinPlanner<'_> {
+    /// After a re-plan: when every sheet to plan again is of one job (in
+    /// page order from its first), looks ahead at them as at a job that has
+    /// the printer to itself (see [`BuiltinPlanner::anticipate`]), with the
+    /// failed modules left out; `pending` comes back in page order.
+    pub(super) fn anticipate_pending(&mut self, pending: &mut [SheetRequest]) {
+        let Some(job) = pending.first().map(|r| r.id.job) else {
+            return;
+        };
+        if !self.config.cycles || pending.iter().any(|r| r.id.job != job) {
+            return;
+        }
+        pending.sort_by_key(|r| r.id.page);
+        self.anticipate(pending);
     }
 }
