@@ -1,0 +1,124 @@
+//! The planner's targets of issue #4 on the 4-engine PARC fixture, side by
+//! side in one run: steady-state throughput against the topology's bound
+//! for long jobs (the mixed job of `scenarios/mixed-long.ron`, and the same
+//! 240 sheets all mono duplex or all mono simplex), each on four engines and
+//! on one (engines 2–4 failed), the four-to-one ratio, and planning time per
+//! sheet (p50, p99, max; the max includes a cycled job's cycle search).
+//! Also the embedded default scenario (three overlapping jobs).
+//!
+//! Every figure is what `paperpath plan --json` reports (this runs the
+//! binary). Throughput is deterministic; planning times depend on the
+//! machine, so compare them within one run.
+//!
+//! `cargo bench --bench plan_targets`.
+
+use serde_json::Value;
+use std::path::Path;
+use std::process::Command;
+
+const ONE_ENGINE: &str = r#"disturbances.failed_modules=["engine-2","engine-3","engine-4"]"#;
+
+/// The job's sheets as a `--set` override (`None`: the scenario's own).
+const MIXES: [(&str, Option<&str>); 3] = [
+    ("mixed", None),
+    (
+        "mono duplex",
+        Some("jobs[0].sheets=Uniform(count: 240, front: Mono, back: Mono)"),
+    ),
+    (
+        "mono simplex",
+        Some("jobs[0].sheets=Uniform(count: 240, front: Mono)"),
+    ),
+];
+
+fn main() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let long = root.join("scenarios/mixed-long.ron");
+    println!(
+        "{:<26} {:>7} {:>9} {:>9} {:>6} {:>16} {:>9} {:>9} {:>11}",
+        "job", "engines", "ppm", "bound", "%", "cycle", "p50 µs", "p99 µs", "max µs"
+    );
+    for (name, sheets) in MIXES {
+        let mut ppm = [0.0; 2];
+        for (k, engines) in [4, 1].into_iter().enumerate() {
+            let mut sets: Vec<&str> = sheets.into_iter().collect();
+            if engines == 1 {
+                sets.push(ONE_ENGINE);
+            }
+            let Some(r) = plan(Some(&long), &sets) else {
+                return;
+            };
+            ppm[k] = row(name, engines, &r);
+        }
+        println!(
+            "{:<26} four engines / one: {:.2}×",
+            "",
+            ppm[0] / ppm[1].max(1e-9)
+        );
+    }
+    if let Some(r) = plan(None, &[]) {
+        row("default scenario", 4, &r);
+    }
+}
+
+/// Runs `paperpath plan --json` on `scenario` (the embedded default when
+/// `None`) with `sets`; prints why and gives `None` if it fails.
+fn plan(scenario: Option<&Path>, sets: &[&str]) -> Option<Value> {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_paperpath"));
+    cmd.arg("plan");
+    if let Some(s) = scenario {
+        cmd.arg(s);
+    }
+    cmd.arg("--json");
+    for s in sets {
+        cmd.args(["--set", s]);
+    }
+    let out = match cmd.output() {
+        Ok(out) if out.status.success() => out,
+        Ok(out) => {
+            println!("plan failed: {}", String::from_utf8_lossy(&out.stderr));
+            return None;
+        }
+        Err(e) => {
+            println!("cannot run paperpath: {e}");
+            return None;
+        }
+    };
+    match serde_json::from_slice(&out.stdout) {
+        Ok(v) => Some(v),
+        Err(e) => {
+            println!("plan --json printed no JSON: {e}");
+            None
+        }
+    }
+}
+
+/// Prints one row and gives the throughput.
+fn row(name: &str, engines: usize, r: &Value) -> f64 {
+    let f = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
+    let (ppm, bound) = (f(&r["throughput_ppm"]), f(&r["throughput_bound_ppm"]));
+    let t = &r["planning_time_us"];
+    let cycle = r["cycles"]
+        .as_array()
+        .and_then(|c| c.first())
+        .map_or("sheet by sheet".to_string(), |c| {
+            format!("{} / {:.3} s", c["sheets"], f(&c["period_s"]))
+        });
+    let checks = match (r["in_order"].as_bool(), r["violations"].as_u64()) {
+        (Some(true), Some(0)) => "",
+        _ => "  (NOT in order or violations!)",
+    };
+    println!(
+        "{:<26} {:>7} {:>9.1} {:>9.1} {:>6.1} {:>16} {:>9.1} {:>9.1} {:>11.1}{checks}",
+        name,
+        engines,
+        ppm,
+        bound,
+        100.0 * ppm / bound.max(1e-9),
+        cycle,
+        f(&t["p50"]),
+        f(&t["p99"]),
+        f(&t["max"]),
+    );
+    ppm
+}
