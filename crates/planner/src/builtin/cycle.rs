@@ -417,7 +417,13 @@ impl BuiltinPlanner<'_> {
             return;
         };
         let Some(mut base) = cycle.base else { return };
-        let horizon = self.committed.iter().map(|(_, p, _)| p.done_ns).max();
+        // The last end of a committed hold (past the tray: nip gaps, trail).
+        let horizon = self
+            .committed
+            .iter()
+            .flat_map(|(_, _, h)| h)
+            .map(|h| h.end)
+            .max();
         let Some(horizon) = horizon else { return };
         let period = cycle.period.max(1) as i64;
         // The earliest segment of a cycle, relative to slot 0's feed.
@@ -428,7 +434,7 @@ impl BuiltinPlanner<'_> {
             .min()
             .unwrap_or(0);
         'moves: for _ in 0..CLEAR_MOVES {
-            // Cycles starting before the last planned sheet is done.
+            // Cycles starting before the last committed hold ends.
             let cycles = ((horizon as i64 - base - first).max(0) / period + 1).min(64);
             for q in 0..cycles {
                 for (c, rel) in &cycle.slots {

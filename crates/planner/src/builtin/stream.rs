@@ -74,6 +74,8 @@ pub fn plan_stream_timed(
                 .filter(|q| q.id.job != r.id.job)
                 .all(|q| q.release_ns < first || q.release_ns > last);
             if alone {
+                // Looked at whole: not again mid-job.
+                looked.push(r.id.job);
                 planner.anticipate(&job);
             }
         }
