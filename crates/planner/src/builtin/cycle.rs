@@ -22,6 +22,9 @@
 //! its slot's candidate no earlier than its place on the cycle's grid
 //! (still against the real reservations, so nothing is ever double-booked).
 
+#[cfg(test)]
+mod tests;
+
 use super::{BuiltinPlanner, Candidate, Choice};
 use crate::request::SheetRequest;
 use crate::reserve::Reservations;
