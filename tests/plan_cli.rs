@@ -35,6 +35,12 @@ fn default_scenario_plans_every_sheet_in_order_without_violations() {
     for key in ["p50", "p99", "max"] {
         assert!(v["planning_time_us"][key].as_f64().is_some(), "{key}");
     }
+    // The duplex report goes on a cycle once the other two jobs are planned.
+    let cycles = v["cycles"].as_array().unwrap();
+    assert_eq!(cycles.len(), 1, "{cycles:?}");
+    assert_eq!(cycles[0]["job"], "report");
+    let from = cycles[0]["from_page"].as_u64().unwrap();
+    assert!(from > 0 && from < 40, "{from}");
     let sheet = &v["per_sheet"][0];
     let route = sheet["route"].as_array().unwrap();
     assert!(

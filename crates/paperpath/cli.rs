@@ -79,8 +79,9 @@ paperpath check scenarios/default.ron --set 'jobs[0].sheets=Uniform(count: 40, f
     /// planning time per sheet, output order and violations (an
     /// independent check; must be 0). A job whose sheets repeat a pattern,
     /// released while no other job's are, is planned on a cycle found when
-    /// it arrives (reported as `cycle`; `--set planner.cycles=false` plans
-    /// it sheet by sheet).
+    /// it arrives, or from the page at which every other job is planned
+    /// (reported as `cycle`, with that page; `--set planner.cycles=false`
+    /// plans it sheet by sheet).
     #[command(
         after_help = "Examples:\n  paperpath plan\n  paperpath plan scenarios/line-simplex.ron --json\n  \
 paperpath plan --set 'jobs[0].sheets=Uniform(count: 200, front: Mono)'\n  \

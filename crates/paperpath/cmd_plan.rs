@@ -57,7 +57,7 @@ pub struct Outcome {
     /// Planning time per sheet, µs.
     pub times_us: Vec<f64>,
     /// Jobs planned on a cycle: (job, sheets per cycle, period ns).
-    pub cycles: Vec<(usize, usize, u64)>,
+    pub cycles: Vec<(usize, usize, u64, usize)>,
 }
 
 /// Plans every sheet of `s`, timing each, under the rules of the machine
@@ -107,6 +107,9 @@ struct CycleJson {
     sheets: usize,
     period_s: f64,
     ppm: f64,
+    /// The job's first page planned on the cycle (0-based, as `per_sheet`'s
+    /// `page`): 0, or where the job came to have the printer to itself.
+    from_page: usize,
 }
 
 #[derive(Serialize)]
@@ -277,7 +280,7 @@ fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
         cycles: o
             .cycles
             .iter()
-            .map(|&(job, sheets, period)| CycleJson {
+            .map(|&(job, sheets, period, from_page)| CycleJson {
                 job: s
                     .scenario
                     .jobs
@@ -286,6 +289,7 @@ fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
                 sheets,
                 period_s: period as f64 * 1e-9,
                 ppm: sheets as f64 / (period as f64 * 1e-9) * 60.0,
+                from_page,
             })
             .collect(),
         pddl_plan: None,
@@ -383,8 +387,15 @@ fn human(s: &LoadedScenario, r: &PlanJson) -> String {
     for c in &r.cycles {
         let _ = writeln!(
             o,
-            "  cycle           job '{}': {} sheets every {:.3} s ({:.1} sheets/min)",
-            c.job, c.sheets, c.period_s, c.ppm
+            "  cycle           job '{}': {} sheets every {:.3} s ({:.1} sheets/min){}",
+            c.job,
+            c.sheets,
+            c.period_s,
+            c.ppm,
+            match c.from_page {
+                0 => String::new(),
+                p => format!(", from page {p}"),
+            }
         );
     }
     let _ = writeln!(

@@ -118,12 +118,13 @@ pub(super) fn pattern(sheets: &[SheetRequest]) -> Option<usize> {
 }
 
 impl BuiltinPlanner<'_> {
-    /// The jobs planned on a cycle: (job, sheets per cycle, period ns).
-    pub fn cycles(&self) -> Vec<(usize, usize, u64)> {
+    /// The jobs planned on a cycle: (job, sheets per cycle, period ns, first
+    /// page on the cycle).
+    pub fn cycles(&self) -> Vec<(usize, usize, u64, usize)> {
         let mut out: Vec<_> = self
             .cycles
             .iter()
-            .map(|(&job, c)| (job, c.slots.len(), c.period))
+            .map(|(&job, c)| (job, c.slots.len(), c.period, c.start))
             .collect();
         out.sort_unstable();
         out
