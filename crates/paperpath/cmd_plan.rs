@@ -21,7 +21,8 @@ pub struct PlanArgs {
     /// Override a field first: path.to.field=RON_VALUE (repeatable).
     #[arg(long = "set", value_name = "PATH=VALUE", value_parser = crate::cmd_check::parse_override)]
     pub set: Vec<Override>,
-    /// Print one JSON object (with every sheet's route and waypoints).
+    /// Print one JSON object for scripts (fields in README.md; every
+    /// sheet's route, engines and waypoints under `per_sheet`).
     #[arg(long)]
     pub json: bool,
     /// Also write the plan as a PDDL2.1 temporal plan over the actions of
