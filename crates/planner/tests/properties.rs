@@ -378,3 +378,59 @@ fn replan_never_feeds_a_sheet_in_the_past() {
         p.feed_ns
     );
 }
+
+// ---------------------------------------------------------------- cycles
+
+/// Jobs long enough and repeating enough to be planned on cycles: a
+/// pattern of one to three kinds repeated to 8–24 sheets.
+fn repeating_jobs() -> impl Strategy<Value = Vec<Job>> {
+    let sheet = (ink(), prop::option::of(ink()));
+    let job = (
+        prop::collection::vec(sheet, 1..=3),
+        8..=24usize,
+        0.0..2000.0f64,
+        0.0..600.0f64,
+    )
+        .prop_map(|(pattern, n, start_ms, spacing_ms)| Job {
+            sheets: pattern.iter().copied().cycle().take(n).collect(),
+            start_ms,
+            spacing_ms,
+        });
+    prop::collection::vec(job, 1..=2)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(128), ..ProptestConfig::default() })]
+
+    #[test]
+    fn sheets_on_cycles_are_planned_feasibly_and_in_order(fx in line(), jobs in repeating_jobs()) {
+        let path = fx.build();
+        let reqs = requests(&jobs, fx.sheet_mm * 1e-3);
+        let cfg = PlannerConfig::default();
+        let mut planner = BuiltinPlanner::new(&path, cfg.clone());
+        let mut plans = Vec::new();
+        for (r, res) in reqs.iter().zip(plan_stream(&mut planner, &reqs)) {
+            match res {
+                Ok(p) => {
+                    prop_assert!(p.feed_ns >= r.release_ns);
+                    plans.push(p);
+                }
+                Err(e) => prop_assert!(!makeable(&path, &r.marks), "sheet {:?} unplanned: {e}", r.id),
+            }
+        }
+        // A job with an unplannable page has a gap in its output order.
+        let gaps: Vec<usize> = reqs.iter().filter(|r| !plans.iter().any(|p| p.id == r.id)).map(|r| r.id.job).collect();
+        let v: Vec<String> = violations(&path, &reqs, &plans, &cfg)
+            .into_iter()
+            .filter(|v| !gaps.iter().any(|j| v.contains(&format!("job {j} page"))))
+            .collect();
+        prop_assert!(v.is_empty(), "cycles {:?}: {v:#?}", planner.cycles());
+        for j in 0..jobs.len() {
+            let mut mine: Vec<&SheetPlan> = plans.iter().filter(|p| p.id.job == j).collect();
+            mine.sort_by_key(|p| p.id.page);
+            for w in mine.windows(2) {
+                prop_assert!(w[0].done_ns < w[1].done_ns, "job {j}: page {} after page {}", w[0].id.page, w[1].id.page);
+            }
+        }
+    }
+}
