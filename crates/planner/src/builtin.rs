@@ -561,9 +561,24 @@ impl Planner for BuiltinPlanner<'_> {
         let mut fresh = BuiltinPlanner::new(self.path, config);
         let mut report = Replan::default();
         let mut pending = Vec::new();
+        // A sheet not yet fed keeps its plan when a later page of its job is
+        // fed already: planned again, it could only reach the tray after
+        // that page (page order would break).
+        let mut last_fed: HashMap<usize, usize> = HashMap::new();
+        for (_, plan, _) in committed.iter().filter(|(_, p, _)| p.feed_ns <= now_ns) {
+            let page = last_fed.entry(plan.id.job).or_insert(plan.id.page);
+            *page = (*page).max(plan.id.page);
+        }
         for (r, plan, holds) in committed {
-            if plan.feed_ns > now_ns {
+            let before_fed = last_fed.get(&r.id.job).is_some_and(|&p| r.id.page < p);
+            if plan.feed_ns > now_ns && !before_fed {
                 pending.push(r);
+                continue;
+            }
+            let enters = |&l: &usize| failed.contains(&self.path.lanes[l].module);
+            if plan.feed_ns > now_ns && plan.route.lanes.iter().any(enters) {
+                let why = "its route enters a failed module and a later page is fed already";
+                report.unserved.push((plan.id, why.into()));
                 continue;
             }
             let crosses = plan
@@ -578,7 +593,8 @@ impl Planner for BuiltinPlanner<'_> {
                     .push((plan.id, "in flight towards a failed module".into()));
             }
             fresh.reservations.commit(&holds, 0);
-            fresh.last_arrival.insert(plan.output, plan.done_ns);
+            let last = fresh.last_arrival.entry(plan.output).or_insert(0);
+            *last = (*last).max(plan.done_ns);
             fresh.job_output.insert(plan.id.job, plan.output);
             *fresh.planned.entry(plan.id.job).or_insert(0) += 1;
             if fresh.planned[&plan.id.job] < r.job_sheets {

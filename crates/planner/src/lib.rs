@@ -63,8 +63,11 @@
 //!    sheets fed after it) and the stream stalls for seconds; the cycle is a
 //!    steady state chosen with those passes in view. `PlannerConfig::cycles`
 //!    (scenario `planner.cycles`) turns it off.
-//! 7. **Replanning.** [`Planner::replan`] keeps the sheets already fed,
-//!    reports those in flight towards a failed module, and plans the rest
+//! 7. **Replanning.** [`Planner::replan`] keeps the sheets already fed (and
+//!    those not yet fed whose job has a later page fed already: planned
+//!    again they could only follow it to the tray; reported unserved if
+//!    their route enters a failed module), reports those in flight towards
+//!    a failed module, and plans the rest
 //!    again with the failed modules removed from every route: on a new cycle
 //!    when they are all of one repeating job (found without the failed
 //!    modules, its grid after the sheets in flight), else sheet by sheet (a

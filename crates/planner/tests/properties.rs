@@ -434,3 +434,38 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(64), ..ProptestConfig::default() })]
+
+    #[test]
+    fn a_replan_of_a_repeating_job_keeps_every_plan_valid(
+        fx in line(),
+        jobs in repeating_jobs(),
+        at in 0.0..1.0f64,
+    ) {
+        let path = fx.build();
+        let job = jobs.into_iter().take(1).collect::<Vec<_>>();
+        let reqs = requests(&job, fx.sheet_mm * 1e-3);
+        prop_assume!(reqs.iter().all(|r| makeable(&path, &r.marks)));
+        let cfg = PlannerConfig::default();
+        let mut planner = BuiltinPlanner::new(&path, cfg.clone());
+        let before: Vec<SheetPlan> = plan_stream(&mut planner, &reqs).into_iter().map(Result::unwrap).collect();
+        let end = before.iter().map(|p| p.feed_ns).max().unwrap_or(0);
+        let now = (at * end as f64) as u64;
+        // Nothing fails: every sheet not yet fed is planned again (on a
+        // cycle when the job repeats, after the sheets in flight) or, when
+        // a later page is fed already, keeps its plan.
+        let report = planner.replan(now, &[]);
+        prop_assert!(report.unserved.is_empty(), "{:?}", report.unserved);
+        let after: Vec<SheetPlan> = planner.plans().cloned().collect();
+        prop_assert_eq!(after.len(), reqs.len());
+        let v = violations(&path, &reqs, &after, &cfg);
+        prop_assert!(v.is_empty(), "cycles {:?}: {v:#?}", planner.cycles());
+        let mut mine: Vec<&SheetPlan> = after.iter().collect();
+        mine.sort_by_key(|p| p.id.page);
+        for w in mine.windows(2) {
+            prop_assert!(w[0].done_ns < w[1].done_ns, "page {} after page {}", w[0].id.page, w[1].id.page);
+        }
+    }
+}
