@@ -78,7 +78,9 @@ pub trait Planner {
 
     /// Re-plans every committed sheet not yet fed at `now_ns`, avoiding
     /// `failed` modules. Sheets already fed keep their plans; those whose
-    /// remaining route crosses a failed module are reported unserved.
+    /// remaining route crosses a failed module are reported unserved. (The
+    /// built-in planner also keeps the plan of a sheet not yet fed when a
+    /// later page of its job is fed already, so that page order holds.)
     fn replan(&mut self, now_ns: u64, failed: &[ModuleIx]) -> Replan;
 }
 
