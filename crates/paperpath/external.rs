@@ -392,9 +392,31 @@ impl Planner for ExternalPlanner<'_> {
     /// earlier than `now_ns`; a `no_route` answer leaves a sheet unserved.
     fn replan(&mut self, now_ns: u64, failed: &[ModuleIx]) -> Replan {
         let mut report = Replan::default();
+        // As the built-in planner: a sheet not yet fed keeps its plan when a
+        // later page of its job is fed already (page order), unless its
+        // route enters a failed module.
+        let mut last_fed: HashMap<usize, usize> = HashMap::new();
+        for (_, p) in self.committed.iter().filter(|(_, p)| p.feed_ns <= now_ns) {
+            let page = last_fed.entry(p.id.job).or_insert(p.id.page);
+            *page = (*page).max(p.id.page);
+        }
+        let before_fed = |p: &SheetPlan| last_fed.get(&p.id.job).is_some_and(|&l| p.id.page < l);
         let (kept, pending): (Vec<_>, Vec<_>) = std::mem::take(&mut self.committed)
             .into_iter()
-            .partition(|(_, p)| p.feed_ns <= now_ns);
+            .partition(|(_, p)| p.feed_ns <= now_ns || before_fed(p));
+        let enters = |p: &SheetPlan| {
+            p.route
+                .lanes
+                .iter()
+                .any(|&l| failed.contains(&self.path.lanes[l].module))
+        };
+        let (kept, lost): (Vec<_>, Vec<_>) = kept
+            .into_iter()
+            .partition(|(_, p)| p.feed_ns <= now_ns || !enters(p));
+        for (_, p) in &lost {
+            let why = "its route enters a failed module and a later page is fed already";
+            report.unserved.push((p.id, why.into()));
+        }
         for (_, p) in &kept {
             let crosses = p
                 .route
@@ -419,8 +441,11 @@ impl Planner for ExternalPlanner<'_> {
                 *n = n.saturating_sub(1);
             }
         }
+        // Withdrawn: the sheets to plan again, and those lost (their
+        // planner forgets both; only the first are asked for again).
         let withdrawn: Vec<_> = pending
             .iter()
+            .chain(&lost)
             .map(|(r, _)| json!({"job": r.id.job, "page": r.id.page}))
             .collect();
         self.link

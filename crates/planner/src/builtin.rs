@@ -569,6 +569,7 @@ impl Planner for BuiltinPlanner<'_> {
             let page = last_fed.entry(plan.id.job).or_insert(plan.id.page);
             *page = (*page).max(plan.id.page);
         }
+        let mut sheets: HashMap<usize, usize> = HashMap::new();
         for (r, plan, holds) in committed {
             let before_fed = last_fed.get(&r.id.job).is_some_and(|&p| r.id.page < p);
             if plan.feed_ns > now_ns && !before_fed {
@@ -579,6 +580,9 @@ impl Planner for BuiltinPlanner<'_> {
             if plan.feed_ns > now_ns && plan.route.lanes.iter().any(enters) {
                 let why = "its route enters a failed module and a later page is fed already";
                 report.unserved.push((plan.id, why.into()));
+                // Done for its job: the job's output is not held for it.
+                *fresh.planned.entry(plan.id.job).or_insert(0) += 1;
+                sheets.insert(plan.id.job, r.job_sheets);
                 continue;
             }
             let crosses = plan
@@ -602,6 +606,9 @@ impl Planner for BuiltinPlanner<'_> {
             }
             fresh.committed.push((r, plan, holds));
         }
+        let done = |j: &usize| fresh.planned.get(j) >= sheets.get(j);
+        let finished: Vec<usize> = sheets.keys().copied().filter(done).collect();
+        fresh.lock.retain(|_, j| !finished.contains(j));
         for r in &mut pending {
             // Nothing not yet fed can be fed before now.
             r.release_ns = r.release_ns.max(now_ns + 1);
