@@ -288,3 +288,67 @@ fn a_replan_puts_the_rest_of_a_job_back_on_a_cycle() {
         "last sheet done at {on_cycle} ns on a cycle, {sheet_by_sheet} ns sheet by sheet"
     );
 }
+
+#[test]
+fn a_replan_loses_an_unfed_page_whose_later_page_is_fed_and_frees_the_output() {
+    // On the mixed job's cycle a duplex page is fed seconds before the
+    // simplex pages ahead of it. Its engine fails between the two feeds:
+    // the earlier page cannot be planned again in page order, so it is
+    // reported unserved, and the job's output is not held for it.
+    use Ink::{Colour as C, Mono as M};
+    let pattern = [
+        (M, None),
+        (C, None),
+        (M, Some(M)),
+        (C, Some(M)),
+        (M, None),
+        (C, Some(C)),
+        (M, None),
+        (M, Some(C)),
+    ];
+    let path = parc();
+    let job = Job {
+        sheets: pattern.iter().copied().cycle().take(32).collect(),
+        start_ms: 0.0,
+        spacing_ms: 100.0,
+    };
+    let reqs = requests(&[job], 0.2794);
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let before: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
+        .into_iter()
+        .map(|p| p.expect("every sheet planned"))
+        .collect();
+    // The first page fed after a later one.
+    let (early, late) = before
+        .iter()
+        .flat_map(|p| before.iter().map(move |q| (p, q)))
+        .filter(|(p, q)| p.id.page < q.id.page && q.feed_ns < p.feed_ns)
+        .min_by_key(|(p, q)| (p.id.page, q.feed_ns))
+        .expect("a page fed after a later one");
+    let now = late.feed_ns;
+    let failed = early.engines[0];
+    let report = planner.replan(now, &[failed]);
+    assert!(
+        report
+            .unserved
+            .iter()
+            .any(|(id, why)| *id == early.id && why.contains("later page")),
+        "{:?}",
+        report.unserved
+    );
+    // Every other page is served: kept, or planned again around the engine.
+    let lost: Vec<_> = report.unserved.iter().map(|u| u.0).collect();
+    let after: Vec<SheetPlan> = planner.plans().cloned().collect();
+    assert_eq!(after.len() + lost.len(), 32, "{lost:?}");
+    // The job's output is free for another job once the re-plan is done.
+    let next = planner::SheetRequest {
+        id: planner::SheetId { job: 1, page: 0 },
+        output: Some(early.output),
+        job_sheets: 1,
+        ..reqs[0].clone()
+    };
+    assert!(
+        planner.output_free(&next),
+        "the output is held for a lost page"
+    );
+}
