@@ -8,7 +8,9 @@ mod common;
 use common::{Job, requests};
 use planner::reserve::{Hold, Reservations, Resource};
 use planner::verify::verify;
-use planner::{BuiltinPlanner, Planner, PlannerConfig, SheetPlan, plan_stream, throughput_bound};
+use planner::{
+    BuiltinPlanner, Planner, PlannerConfig, SheetPlan, SheetRequest, plan_stream, throughput_bound,
+};
 use proptest::prelude::*;
 use topology::{Ink, PaperPath};
 
@@ -53,6 +55,31 @@ fn in_page_order(plans: &[SheetPlan]) -> bool {
     let mut by_page: Vec<&SheetPlan> = plans.iter().collect();
     by_page.sort_by_key(|p| p.id.page);
     by_page.windows(2).all(|w| w[0].done_ns < w[1].done_ns)
+}
+
+/// Cycles of a planner: (job, sheets per cycle, period ns, first page).
+type Cycles = Vec<(usize, usize, u64, usize)>;
+
+/// Plans `reqs` with `cfg`: every sheet planned, none of the verifier's
+/// findings, every job in page order; the plans and the cycles used.
+fn plan_checked(
+    path: &PaperPath,
+    reqs: &[SheetRequest],
+    cfg: &PlannerConfig,
+) -> (Vec<SheetPlan>, Cycles) {
+    let mut planner = BuiltinPlanner::new(path, cfg.clone());
+    let plans: Vec<SheetPlan> = plan_stream(&mut planner, reqs)
+        .into_iter()
+        .map(|p| p.expect("every sheet planned"))
+        .collect();
+    let findings = verify(path, reqs, &plans, cfg.min_gap_m, cfg.forward_only);
+    assert!(findings.is_empty(), "{findings:?}");
+    let jobs = reqs.iter().map(|r| r.id.job + 1).max().unwrap_or(0);
+    for job in 0..jobs {
+        let mine: Vec<SheetPlan> = plans.iter().filter(|p| p.id.job == job).cloned().collect();
+        assert!(in_page_order(&mine), "job {job}");
+    }
+    (plans, planner.cycles())
 }
 
 #[test]
@@ -138,19 +165,8 @@ fn jobs_one_after_another_keep_their_order_on_cycles() {
         spacing_ms: 100.0,
     };
     let reqs = requests(&[duplex, simplex], 0.2794);
-    let cfg = PlannerConfig::default();
-    let mut planner = BuiltinPlanner::new(&path, cfg.clone());
-    let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
-        .into_iter()
-        .map(|p| p.expect("every sheet planned"))
-        .collect();
-    assert_eq!(planner.cycles().len(), 2, "both jobs repeat and run alone");
-    let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
-    assert!(findings.is_empty(), "{findings:?}");
-    for job in 0..2 {
-        let mine: Vec<SheetPlan> = plans.iter().filter(|p| p.id.job == job).cloned().collect();
-        assert!(in_page_order(&mine), "job {job}");
-    }
+    let (_, cycles) = plan_checked(&path, &reqs, &PlannerConfig::default());
+    assert_eq!(cycles.len(), 2, "both jobs repeat and run alone");
 }
 
 #[test]
@@ -174,19 +190,9 @@ fn a_job_goes_on_a_cycle_once_it_has_the_printer_to_itself() {
             cycles,
             ..PlannerConfig::default()
         };
-        let mut planner = BuiltinPlanner::new(&path, cfg.clone());
-        let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
-            .into_iter()
-            .map(|p| p.expect("every sheet planned"))
-            .collect();
-        let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
-        assert!(findings.is_empty(), "{findings:?}");
-        for job in 0..2 {
-            let mine: Vec<SheetPlan> = plans.iter().filter(|p| p.id.job == job).cloned().collect();
-            assert!(in_page_order(&mine), "job {job}");
-        }
+        let (plans, cycles) = plan_checked(&path, &reqs, &cfg);
         let duplex: Vec<SheetPlan> = plans.iter().filter(|p| p.id.job == 0).cloned().collect();
-        (planner.cycles(), steady_ppm(&duplex))
+        (cycles, steady_ppm(&duplex))
     };
     let (cycles, on_cycle) = run(true);
     assert_eq!(cycles.iter().map(|c| c.0).collect::<Vec<_>>(), [0]);
@@ -230,20 +236,8 @@ fn a_passed_deadline_stops_the_cycle_search_and_plans_sheet_by_sheet() {
             deadline,
             ..PlannerConfig::default()
         };
-        let mut planner = BuiltinPlanner::new(&path, cfg.clone());
-        let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
-            .into_iter()
-            .map(|p| p.expect("every sheet planned"))
-            .collect();
-        assert_eq!(
-            planner.cycles().len(),
-            cycles,
-            "deadline {:?}",
-            deadline.is_some()
-        );
-        let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
-        assert!(findings.is_empty(), "{findings:?}");
-        assert!(in_page_order(&plans));
+        let (_, used) = plan_checked(&path, &reqs, &cfg);
+        assert_eq!(used.len(), cycles, "deadline {:?}", deadline.is_some());
     }
 }
 
