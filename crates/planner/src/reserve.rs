@@ -178,7 +178,8 @@ impl Reservations {
                 for &key in &h.conflicts {
                     if let Some(cs) = self.lists[key as usize].first_start(t0 + h.start, t0 + h.end)
                     {
-                        let back = (cs + h.start).checked_sub(h.end)?;
+                        // The shift that ends the hold where the interval starts.
+                        let back = cs.checked_sub(h.end)?;
                         if back < t_lo || back >= t0 {
                             return None;
                         }
@@ -308,5 +309,43 @@ mod tests {
         assert_eq!(r.earliest(&holds, 0), 0);
         assert_eq!(r.earliest(&holds, 8), 27);
         assert_eq!(r.earliest(&holds, 14), 27);
+    }
+
+    #[test]
+    fn latest_ends_the_hold_where_the_interval_in_the_way_starts() {
+        let mut r = Reservations::default();
+        let m = Resource::Module(0);
+        r.commit(&[Hold::new(m.clone(), 100, 130)], 0);
+        // A hold 10..20 after its shift: at 85 it would cover 95..105.
+        let holds = r.compile(&[Hold::new(m, 10, 20)]);
+        assert_eq!(r.latest(&holds, 0, 85), Some(80));
+        assert_eq!(r.latest(&holds, 0, 115), Some(80));
+        assert_eq!(r.latest(&holds, 0, 200), Some(200));
+        assert_eq!(r.latest(&holds, 81, 115), None);
+    }
+
+    proptest::proptest! {
+        /// `latest` against a scan down from `t_hi`, one nanosecond at a time.
+        #[test]
+        fn latest_is_the_last_free_shift(
+            committed in proptest::collection::vec((0u64..300, 1u64..40, 0usize..2), 0..8),
+            holds in proptest::collection::vec((0u64..60, 1u64..30, 0usize..2), 1..4),
+            t_lo in 0u64..100,
+            span in 0u64..300,
+        ) {
+            let mut r = Reservations::default();
+            for &(s, d, k) in &committed {
+                r.commit(&[Hold::new(Resource::Module(k), s, s + d)], 0);
+            }
+            let mine: Vec<Hold> = holds
+                .iter()
+                .map(|&(s, d, k)| Hold::new(Resource::Module(k), s, s + d))
+                .collect();
+            let compiled = r.compile(&mine);
+            let t_hi = t_lo + span;
+            let free = |t: u64| compiled.iter().all(|h| r.conflict_split(h, t, t).is_none());
+            let scan = (t_lo..=t_hi).rev().find(|&t| free(t));
+            proptest::prop_assert_eq!(r.latest(&compiled, t_lo, t_hi), scan);
+        }
     }
 }
