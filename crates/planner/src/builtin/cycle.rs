@@ -218,6 +218,9 @@ impl BuiltinPlanner<'_> {
             .min()
             .unwrap_or(1);
         let mut placed: Vec<Option<Placed>> = vec![None; m];
+        // Spacings to keep free towards a placed slot `d` slots away: none
+        // next to it (the output's holds keep that gap), else one per gap.
+        let gaps = |d: usize| if d > 1 { d as u64 } else { 0 };
         for &j in order {
             // Exit window from the nearest placed slots before and after j
             // (cyclically, a copy one period away).
@@ -232,11 +235,11 @@ impl BuiltinPlanner<'_> {
                 placed[i].as_ref().map(|p| (p.2 + shift, d))
             });
             let lo = match before {
-                Some((Some(e), d)) => e + 1 + (d as u64 - 1) * spacing,
+                Some((Some(e), d)) => e + 1 + gaps(d) * spacing,
                 Some((None, _)) => return None,
                 None => ORIGIN,
             };
-            let hi = after.map(|(e, d)| e.saturating_sub((d as u64 - 1) * spacing));
+            let hi = after.map(|(e, d)| e.saturating_sub(gaps(d) * spacing));
             let mut best: Option<(u64, u32, Vec<u64>, &Arc<Candidate>)> = None;
             for c in &cands[j] {
                 let shifts = BuiltinPlanner::fit_in(&table, c, 0, lo.saturating_sub(c.tray_ns));
