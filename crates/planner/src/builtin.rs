@@ -475,13 +475,19 @@ impl<'p> BuiltinPlanner<'p> {
         // Best-first by a lower bound on completion: the last segment cannot
         // start before t_min, nor before its scarcest holds (sorted first)
         // fit on their own; so stop once the best found beats the next bound.
+        // With nothing committed the bound is `t_min` itself: skip reading
+        // the candidates' holds (hundreds of them, cold in memory).
+        let empty = self.reservations.is_empty();
         let mut cands: Vec<(u64, u64, Arc<Candidate>)> = cands
             .into_iter()
             .map(|(t_min, c)| {
                 let last = &c.segments[c.segments.len() - 1];
-                let quick = self
-                    .reservations
-                    .earliest(&last[..last.len().min(4)], t_min);
+                let quick = if empty {
+                    t_min
+                } else {
+                    self.reservations
+                        .earliest(&last[..last.len().min(4)], t_min)
+                };
                 (quick + c.tray_ns, t_min, c)
             })
             .collect();

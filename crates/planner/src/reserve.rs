@@ -192,6 +192,11 @@ impl Reservations {
         }
     }
 
+    /// Whether nothing is committed (then every hold fits anywhere).
+    pub fn is_empty(&self) -> bool {
+        self.lists.iter().all(|l| l.iv.is_empty())
+    }
+
     /// The same resource indices with nothing committed: a scratch table
     /// for holds compiled against `self`.
     pub fn emptied(&self) -> Reservations {
