@@ -115,3 +115,51 @@ fn colour_on_a_mono_printer_is_bad_input() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("no colour engine"), "{err}");
 }
+
+#[test]
+fn svg_chart_has_a_bar_for_every_stay_in_a_charted_module() {
+    let dir = std::env::temp_dir().join(format!("paperpath-plan-svg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("plan.svg");
+    let file_s = file.to_str().unwrap();
+    let v = plan_json(&["--svg", file_s]);
+    let svg = std::fs::read_to_string(&file).expect("chart written");
+    assert!(svg.starts_with("<?xml") && svg.ends_with("</svg>\n"));
+    for label in [
+        "feeder-1", "engine-4", "inverter", "output-3", "report", "letters",
+    ] {
+        assert!(svg.contains(&format!(">{label}<")), "{label} missing");
+    }
+    // One filled bar per visit of a feeder, engine, inverter or output,
+    // counted independently from the JSON routes (a duplex sheet visits an
+    // engine twice).
+    let charted = |m: &str| {
+        ["feeder-", "engine-", "inverter", "output-"]
+            .iter()
+            .any(|p| {
+                m.starts_with(p)
+                    && !m.contains("-from-")
+                    && !m.contains("-to-")
+                    && !m.ends_with("-merge")
+                    && !m.ends_with("-split")
+            })
+    };
+    let visits: usize = v["per_sheet"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|s| s["route"].as_array().unwrap())
+        .filter(|m| charted(m.as_str().unwrap()))
+        .count();
+    assert_eq!(svg.matches("<path ").count(), visits);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn svg_chart_into_a_missing_directory_fails_at_runtime_and_writes_nothing() {
+    let out = paperpath(&["plan", "--svg", "no-such-dir/plan.svg"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no-such-dir/plan.svg"), "{err}");
+    assert!(!std::path::Path::new("no-such-dir").exists());
+}

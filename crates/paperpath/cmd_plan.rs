@@ -36,6 +36,11 @@ pub struct PlanArgs {
     /// stdin/stdout, e.g. "python3 scenarios/example_planner.py".
     #[arg(long, value_name = "CMD")]
     pub planner: Option<String>,
+    /// Also write a chart of the plan (SVG): a Gantt chart of the feeders,
+    /// engines, inverters and outputs (a bar per sheet, coloured by job)
+    /// over sheets delivered against the bound's rate.
+    #[arg(long, value_name = "FILE.svg")]
+    pub svg: Option<PathBuf>,
 }
 
 /// Loads the scenario named by the flags, or the embedded default.
@@ -177,6 +182,10 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
             makespan_ticks: written.makespan,
             max_lag_ticks: written.max_lag,
         });
+    }
+    if let Some(file) = &args.svg {
+        let chart = crate::plan_chart::svg(&s, &outcome, report.throughput_bound_ppm);
+        crate::output::write_atomic(file, chart.as_bytes())?;
     }
     if args.json {
         outln!(

@@ -45,6 +45,7 @@ mod figures;
 mod jobs;
 mod output;
 mod pddl_plan;
+mod plan_chart;
 mod regions;
 
 use clap::Parser;

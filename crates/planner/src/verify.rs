@@ -375,3 +375,48 @@ fn check_order(path: &PaperPath, plans: &[SheetPlan], v: &mut Vec<String>) {
         }
     }
 }
+
+/// One sheet's stay in one module: from its lead edge's entry to its trail
+/// edge's exit, s, measured like the checks above on the closed loop the
+/// module controllers run (for charts of a plan: who holds what, when).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stay {
+    /// Module index.
+    pub module: usize,
+    /// Which sheet.
+    pub sheet: crate::request::SheetId,
+    /// Lead edge in, s.
+    pub enter_s: f64,
+    /// Trail edge out, s.
+    pub leave_s: f64,
+}
+
+/// Every sheet's stay in every module of its route, sorted by module and
+/// entry time. Sheets without a plan have none.
+pub fn stays(
+    path: &PaperPath,
+    requests: &[SheetRequest],
+    plans: &[SheetPlan],
+    forward_only: bool,
+) -> Vec<Stay> {
+    let by_id: HashMap<_, _> = plans.iter().map(|p| (p.id, p)).collect();
+    let mut out = Vec::new();
+    for r in requests {
+        let Some(p) = by_id.get(&r.id) else { continue };
+        let trajectory = check_transfers(p, "", forward_only, &mut Vec::new());
+        for (i, &lane) in p.route.lanes.iter().enumerate() {
+            out.push(Stay {
+                module: path.lanes[lane].module,
+                sheet: r.id,
+                enter_s: p.waypoints[i].t_ns as f64 * 1e-9,
+                leave_s: time_at(&trajectory, p.waypoints[i + 1].s_m + r.length_m),
+            });
+        }
+    }
+    out.sort_by(|a, b| {
+        a.module
+            .cmp(&b.module)
+            .then(a.enter_s.total_cmp(&b.enter_s))
+    });
+    out
+}

@@ -54,6 +54,12 @@ impl Panel {
         self
     }
 
+    /// Names the y axis's ticks (a category axis; see [`Axis::categories`]).
+    pub fn y_categories(mut self, categories: Vec<(f64, String)>) -> Self {
+        self.y.categories = categories;
+        self
+    }
+
     /// Adds a line series.
     pub fn series(mut self, s: Series) -> Self {
         self.series.push(s);
@@ -253,7 +259,7 @@ pub(crate) fn render_stack(
         .iter()
         .zip(&y_ranges)
         .zip(&heights)
-        .map(|((p, &(lo, hi)), &h)| nice_ticks(lo, hi, tick_target(p.y.ticks, h)))
+        .map(|((p, &(lo, hi)), &h)| p.y.ticks_in(lo, hi, tick_target(p.y.ticks, h)))
         .collect();
     let label_w = y_ticks
         .iter()

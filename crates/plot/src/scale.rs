@@ -22,6 +22,9 @@ pub struct Axis {
     pub bounds: Bounds,
     /// Desired number of tick intervals (the actual count is near it).
     pub ticks: usize,
+    /// Named ticks (a category axis: rows of a Gantt chart) instead of
+    /// nice numbers, when not empty: (value, name).
+    pub categories: Vec<(f64, String)>,
 }
 
 impl Axis {
@@ -31,6 +34,33 @@ impl Axis {
             label: label.into(),
             bounds: Bounds::Auto,
             ticks: 5,
+            categories: Vec::new(),
+        }
+    }
+
+    /// The same axis with named ticks (see [`Axis::categories`]).
+    pub fn categories(mut self, categories: Vec<(f64, String)>) -> Self {
+        self.categories = categories;
+        self
+    }
+
+    /// Its ticks over `[lo, hi]`: the named ones inside it, else about
+    /// `target` nice ones.
+    pub fn ticks_in(&self, lo: f64, hi: f64, target: usize) -> Ticks {
+        if self.categories.is_empty() {
+            return nice_ticks(lo, hi, target);
+        }
+        let mut named: Vec<&(f64, String)> = self
+            .categories
+            .iter()
+            .filter(|(v, _)| v.is_finite() && *v >= lo && *v <= hi)
+            .collect();
+        named.sort_by(|a, b| a.0.total_cmp(&b.0));
+        Ticks {
+            values: named.iter().map(|c| c.0).collect(),
+            step: 1.0,
+            decimals: 0,
+            names: named.iter().map(|c| c.1.clone()).collect(),
         }
     }
 
@@ -113,11 +143,18 @@ pub struct Ticks {
     pub step: f64,
     /// Decimals needed to print every value exactly.
     pub decimals: usize,
+    /// Names of the values (a category axis), or empty: print the numbers.
+    pub names: Vec<String>,
 }
 
 impl Ticks {
     /// Label of tick value `v` (no `-0`).
     pub fn label(&self, v: f64) -> String {
+        if let Some(k) = self.values.iter().position(|&t| t == v)
+            && let Some(name) = self.names.get(k)
+        {
+            return name.clone();
+        }
         let big = self.values.iter().any(|t| t.abs() >= 1e7);
         let s = if big || self.decimals > 7 {
             format!("{v:e}")
@@ -139,6 +176,7 @@ pub fn nice_ticks(lo: f64, hi: f64, target: usize) -> Ticks {
         values: Vec::new(),
         step: 1.0,
         decimals: 0,
+        names: Vec::new(),
     };
     let span = hi - lo;
     if !(span.is_finite() && span > 0.0) {
@@ -177,6 +215,7 @@ pub fn nice_ticks(lo: f64, hi: f64, target: usize) -> Ticks {
         values,
         step,
         decimals,
+        names: Vec::new(),
     }
 }
 

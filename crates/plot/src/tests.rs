@@ -334,3 +334,36 @@ fn grids_nest_their_charts() {
             .to_svg()
     );
 }
+
+#[test]
+fn a_category_axis_names_its_ticks_and_leaves_out_those_outside_the_range() {
+    let rows = vec![
+        (3.0, "feeder-1".to_string()),
+        (2.0, "engine <2>".to_string()),
+        (1.0, "output".to_string()),
+        (9.0, "far away".to_string()),
+    ];
+    let svg = Figure::new("time (s)")
+        .panel(
+            Panel::new("module")
+                .y_bounds(Bounds::Fixed(0.5, 3.5))
+                .y_categories(rows)
+                .series(Series::new([(0.0, 1.0), (1.0, 3.0)])),
+        )
+        .to_svg();
+    assert_well_formed(&svg);
+    assert!(svg.contains(">feeder-1<") && svg.contains(">output<"));
+    assert!(svg.contains(">engine &lt;2&gt;<"), "names are escaped");
+    assert!(!svg.contains("far away"));
+    // No numeric y ticks: the only tick labels are the names and the x axis's.
+    assert!(!svg.contains(">1.5<") && !svg.contains(">2.5<"));
+    let ticks = Axis::new("rows")
+        .categories(vec![(2.0, "b".into()), (1.0, "a".into())])
+        .ticks_in(0.0, 5.0, 5);
+    assert_eq!(ticks.values, vec![1.0, 2.0]);
+    assert_eq!(
+        (ticks.label(1.0), ticks.label(2.0)),
+        ("a".into(), "b".into())
+    );
+    assert_eq!(nice_ticks(0.0, 5.0, 5).label(2.0), "2");
+}

@@ -63,6 +63,12 @@ impl XyPlot {
         self
     }
 
+    /// Names the y axis's ticks (a category axis; see [`Axis::categories`]).
+    pub fn y_categories(mut self, categories: Vec<(f64, String)>) -> Self {
+        self.panel.y.categories = categories;
+        self
+    }
+
     /// Sets the axis proportions.
     pub fn aspect(mut self, aspect: Aspect) -> Self {
         self.aspect = aspect;

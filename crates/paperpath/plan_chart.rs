@@ -1,0 +1,140 @@
+//! `paperpath plan --svg`: a chart of the plan, to see where time goes.
+//!
+//! Top: a Gantt chart of the scarce modules (feeders, marking engines,
+//! inverters, outputs), one row each, a bar per sheet from its lead edge's
+//! entry to its trail edge's exit (the verifier's closed-loop measurement,
+//! [`planner::verify::stays`]), coloured by job; a duplex sheet crosses an
+//! engine twice. Bars overlap where a module holds two sheets at once
+//! (an output: the next lead arrives before the last trail leaves). Idle
+//! stretches in the row that sets the bound are the throughput lost.
+//! Bottom: sheets delivered against time, with the bound's slope from the
+//! first delivery for comparison.
+
+use crate::cmd_plan::Outcome;
+use plot::{Area, Bounds, Color, Dash, Figure, LegendPos, Panel, Series, Stroke};
+use scenario::LoadedScenario;
+use topology::ModuleKind;
+
+/// Job colours, in job order (cycled).
+const PALETTE: [Color; 6] = [
+    Color::BLUE,
+    Color::ORANGE,
+    Color::GREEN,
+    Color::RED,
+    Color::PURPLE,
+    Color::CYAN,
+];
+
+/// Half the height of a bar, in rows.
+const HALF_BAR: f64 = 0.35;
+
+/// The chart of `outcome`, as an SVG document.
+pub fn svg(s: &LoadedScenario, outcome: &Outcome, bound_ppm: f64) -> String {
+    let path = &s.fixture.paper_path;
+    let plans: Vec<_> = outcome
+        .plans
+        .iter()
+        .filter_map(|p| p.as_ref().ok().cloned())
+        .collect();
+    let stays = planner::verify::stays(
+        path,
+        &outcome.requests,
+        &plans,
+        s.scenario.planner.forward_only,
+    );
+    let rows = rows(path);
+    let n = rows.len() as f64;
+    // Row k (top first) at y = n − k.
+    let y_of = |m: usize| rows.iter().position(|&r| r == m).map(|k| n - k as f64);
+    let mut gantt = Panel::new("module")
+        .y_bounds(Bounds::Fixed(0.4, n + 0.6))
+        .y_categories(
+            rows.iter()
+                .enumerate()
+                .map(|(k, &m)| (n - k as f64, path.modules[m].id.clone()))
+                .collect(),
+        )
+        .legend(LegendPos::Outside)
+        .weight((n / 6.0).max(1.0));
+    let mut labelled = vec![false; s.scenario.jobs.len()];
+    for stay in &stays {
+        let Some(y) = y_of(stay.module) else { continue };
+        let job = stay.sheet.job;
+        let color = PALETTE[job % PALETTE.len()];
+        let (a, b) = (stay.enter_s, stay.leave_s.max(stay.enter_s));
+        let mut bar = Area::new([
+            (a, y - HALF_BAR),
+            (b, y - HALF_BAR),
+            (b, y + HALF_BAR),
+            (a, y + HALF_BAR),
+        ])
+        .fill(Some(color), 0.55)
+        .outline(Some(Stroke::new(color, 0.6)));
+        if let Some(seen) = labelled.get_mut(job)
+            && !*seen
+        {
+            *seen = true;
+            bar = bar.label(s.scenario.jobs[job].id.clone());
+        }
+        gantt = gantt.area(bar);
+    }
+    let t_end = stays.iter().map(|s| s.leave_s).fold(0.0, f64::max);
+    let title = format!(
+        "{}: {} sheets on {}",
+        s.scenario.name,
+        plans.len(),
+        s.fixture.origin
+    );
+    Figure::new("time (s)")
+        .title(title)
+        .x_bounds(Bounds::Fixed(0.0, t_end.max(1e-3)))
+        .size((t_end * 40.0).clamp(900.0, 4000.0), 150.0)
+        .panel(gantt)
+        .panel(delivered(&plans, bound_ppm))
+        .to_svg()
+}
+
+/// The modules charted, top first: feeders, engines, inverters, outputs.
+fn rows(path: &topology::PaperPath) -> Vec<usize> {
+    let rank = |k: &ModuleKind| match k {
+        ModuleKind::Feeder { .. } => Some(0),
+        ModuleKind::MarkingEngine { .. } => Some(1),
+        ModuleKind::Inverter { .. } => Some(2),
+        ModuleKind::Output { .. } => Some(3),
+        _ => None,
+    };
+    let mut rows: Vec<(u8, usize)> = path
+        .modules
+        .iter()
+        .enumerate()
+        .filter_map(|(i, m)| rank(&m.kind).map(|r| (r, i)))
+        .collect();
+    rows.sort_unstable();
+    rows.into_iter().map(|(_, i)| i).collect()
+}
+
+/// Sheets delivered (lead edge in a tray) against time, and the bound.
+fn delivered(plans: &[planner::SheetPlan], bound_ppm: f64) -> Panel {
+    let mut done: Vec<f64> = plans.iter().map(|p| p.done_ns as f64 * 1e-9).collect();
+    done.sort_by(f64::total_cmp);
+    let steps = std::iter::once((0.0, 0.0))
+        .chain(done.iter().enumerate().map(|(k, &t)| (t, (k + 1) as f64)));
+    let mut panel = Panel::new("sheets delivered")
+        .series(Series::steps(steps).color(Color::BLACK).label("plan"))
+        .legend(LegendPos::Outside);
+    if let Some(&first) = done.first()
+        && bound_ppm.is_finite()
+        && bound_ppm > 0.0
+    {
+        // From the first delivery at the bound's rate, up to the plan's count.
+        let rate = bound_ppm / 60.0;
+        let t_full = first + (done.len() as f64 - 1.0) / rate;
+        panel = panel.series(
+            Series::new([(first, 1.0), (t_full, done.len() as f64)])
+                .color(Color::GREY)
+                .dash(Dash::Dashed)
+                .label(format!("bound {bound_ppm:.1} sheets/min")),
+        );
+    }
+    panel
+}

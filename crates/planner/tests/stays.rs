@@ -1,0 +1,78 @@
+//! `verify::stays` (who holds which module when, for charts) against the
+//! plans' own waypoints and, where a sheet runs at one speed, closed forms.
+
+mod common;
+
+use common::{Job, requests};
+use planner::verify::stays;
+use planner::{BuiltinPlanner, PlannerConfig, SheetPlan, plan_stream};
+use topology::{Ink, PaperPath};
+
+#[test]
+fn stays_start_at_the_waypoints_and_last_a_sheet_length_more() {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let sheets = [(Ink::Mono, Some(Ink::Colour)), (Ink::Colour, None)].repeat(4);
+    let job = Job {
+        sheets,
+        start_ms: 0.0,
+        spacing_ms: 200.0,
+    };
+    let sheet_m = 0.2794;
+    let reqs = requests(&[job], sheet_m);
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
+        .into_iter()
+        .map(|p| p.expect("every sheet planned"))
+        .collect();
+    let all = stays(&path, &reqs, &plans, false);
+    assert_eq!(
+        all.len(),
+        plans.iter().map(|p| p.route.lanes.len()).sum::<usize>()
+    );
+    assert!(
+        all.windows(2)
+            .all(|w| (w[0].module, w[0].enter_s) <= (w[1].module, w[1].enter_s))
+    );
+    let mut constant = 0;
+    for p in &plans {
+        let mine: Vec<_> = all.iter().filter(|s| s.sheet == p.id).collect();
+        for (i, &lane) in p.route.lanes.iter().enumerate() {
+            let m = path.lanes[lane].module;
+            let (a, b) = (p.waypoints[i], p.waypoints[i + 1]);
+            let stay = mine
+                .iter()
+                .find(|s| s.module == m && (s.enter_s - a.t_ns as f64 * 1e-9).abs() < 1e-9)
+                .expect("a stay entering at the waypoint");
+            assert!(stay.leave_s >= b.t_ns as f64 * 1e-9 - 1e-3);
+            // Lead at one speed v from the entry to a sheet length past the
+            // exit (every waypoint at v, every transfer capped at v and as
+            // long as at v throughout): the stay lasts (lane + sheet) / v.
+            let reach = b.s_m + sheet_m;
+            let Some(last) = p.waypoints.iter().position(|w| w.s_m >= reach - 1e-9) else {
+                continue;
+            };
+            let at_peak = (i..=last).all(|k| (p.waypoints[k].v - a.v).abs() < 1e-9)
+                && (i..last).all(|k| {
+                    let (w0, w1) = (p.waypoints[k], p.waypoints[k + 1]);
+                    let dt = (w1.t_ns - w0.t_ns) as f64 * 1e-9;
+                    (p.transfers[k].v_max - a.v).abs() < 1e-9
+                        && (dt - (w1.s_m - w0.s_m) / a.v).abs() < 1e-6
+                });
+            if at_peak && a.v > 0.0 {
+                let expected = (reach - a.s_m) / a.v;
+                let got = stay.leave_s - stay.enter_s;
+                assert!(
+                    (got - expected).abs() < 1e-3,
+                    "{}: {got} s vs {expected} s",
+                    path.modules[m].id
+                );
+                constant += 1;
+            }
+        }
+    }
+    assert!(
+        constant > 50,
+        "only {constant} constant-speed stays checked"
+    );
+}
