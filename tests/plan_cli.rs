@@ -163,3 +163,42 @@ fn svg_chart_into_a_missing_directory_fails_at_runtime_and_writes_nothing() {
     assert!(err.contains("no-such-dir/plan.svg"), "{err}");
     assert!(!std::path::Path::new("no-such-dir").exists());
 }
+
+/// The busiest module's load (from the verifier's stays) against the
+/// throughput measured at the trays: the same figure two ways.
+#[test]
+fn utilization_of_the_binding_module_matches_the_throughput() {
+    let busy = |v: &serde_json::Value, m: &str| {
+        v["utilization"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|u| u["module"] == m)
+            .and_then(|u| u["busy"].as_f64())
+            .unwrap_or_else(|| panic!("{m} not in {}", v["utilization"]))
+    };
+    // Simplex: one output takes every sheet, a pitch (Letter + 20 mm at
+    // 1 m/s) each.
+    let v = plan_json(&[
+        "scenarios/mixed-long.ron",
+        "--set",
+        "jobs[0].sheets=Uniform(count: 64, front: Mono)",
+    ]);
+    let ppm = v["throughput_ppm"].as_f64().unwrap();
+    let expected = ppm / 60.0 * (0.2794 + 0.020) / 1.0;
+    let got = busy(&v, "output-1");
+    assert!((got - expected).abs() < 0.01, "{got} vs {expected}");
+    assert_eq!(v["utilization"][0]["module"], "output-1");
+    // Duplex at the inverter's bound: the inverter never rests.
+    let v = plan_json(&[
+        "scenarios/mixed-long.ron",
+        "--set",
+        "jobs[0].sheets=Uniform(count: 64, front: Mono, back: Mono)",
+    ]);
+    let share = v["throughput_ppm"].as_f64().unwrap() / v["throughput_bound_ppm"].as_f64().unwrap();
+    assert!(
+        (busy(&v, "inverter") - share).abs() < 0.01,
+        "{} vs {share}",
+        v["utilization"]
+    );
+}

@@ -135,9 +135,17 @@ struct PlanJson {
     violation_list: Vec<String>,
     fallbacks: usize,
     cycles: Vec<CycleJson>,
+    utilization: Vec<UtilJson>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pddl_plan: Option<PddlJson>,
     per_sheet: Vec<SheetJson>,
+}
+
+/// Steady-state share of time a scarce module holds a sheet.
+#[derive(Serialize)]
+struct UtilJson {
+    module: String,
+    busy: f64,
 }
 
 #[derive(Serialize)]
@@ -302,6 +310,10 @@ fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
                 from_page,
             })
             .collect(),
+        utilization: crate::plan_chart::utilization(s, &o.requests, &ok)
+            .into_iter()
+            .map(|(module, busy)| UtilJson { module, busy })
+            .collect(),
         pddl_plan: None,
         per_sheet,
     }
@@ -406,6 +418,19 @@ fn human(s: &LoadedScenario, r: &PlanJson) -> String {
                 0 => String::new(),
                 p => format!(", from page {p}"),
             }
+        );
+    }
+    if !r.utilization.is_empty() {
+        let busiest: Vec<String> = r
+            .utilization
+            .iter()
+            .take(4)
+            .map(|u| format!("{} {:.0} %", u.module, 100.0 * u.busy))
+            .collect();
+        let _ = writeln!(
+            o,
+            "  busiest         {} (steady state; --json: utilization)",
+            busiest.join(", ")
         );
     }
     let _ = writeln!(

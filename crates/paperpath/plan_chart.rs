@@ -138,3 +138,72 @@ fn delivered(plans: &[planner::SheetPlan], bound_ppm: f64) -> Panel {
     }
     panel
 }
+
+/// Steady-state load of each charted module against its capacity, busiest
+/// first, counted as the throughput bound counts capacity: per visit, an
+/// engine's image time, an inverter's whole stay plus the gap (it reverses
+/// one sheet at a time), a feeder's or output's pitch (sheet plus gap at its
+/// lane's speed).
+/// Over the sheets of the middle 80 % of tray arrivals (as `throughput_ppm`),
+/// the visits' total divided by the time from the first of them to the end
+/// of the last; 100 % is a module that sets the pace.
+pub fn utilization(
+    s: &LoadedScenario,
+    requests: &[planner::SheetRequest],
+    plans: &[planner::SheetPlan],
+) -> Vec<(String, f64)> {
+    let path = &s.fixture.paper_path;
+    let mut done: Vec<(u64, planner::SheetId)> = plans.iter().map(|p| (p.done_ns, p.id)).collect();
+    done.sort_unstable();
+    let n = done.len();
+    if n < 2 {
+        return Vec::new();
+    }
+    let (a, b) = if n >= 10 {
+        (n / 10, n - 1 - n / 10)
+    } else {
+        (0, n - 1)
+    };
+    let steady: std::collections::HashSet<planner::SheetId> =
+        done[a..=b].iter().map(|&(_, id)| id).collect();
+    let length: std::collections::HashMap<planner::SheetId, f64> =
+        requests.iter().map(|r| (r.id, r.length_m)).collect();
+    let gap_m = s.scenario.planner.min_gap_mm * 1e-3;
+    let stays = planner::verify::stays(path, requests, plans, s.scenario.planner.forward_only);
+    let mut out: Vec<(String, f64)> = rows(path)
+        .into_iter()
+        .filter_map(|m| {
+            let busy = |st: &planner::verify::Stay| match path.modules[m].kind {
+                ModuleKind::MarkingEngine { image_time_ms, .. } => image_time_ms * 1e-3,
+                ModuleKind::Inverter { .. } => {
+                    st.leave_s - st.enter_s + gap_m / lane_speed(path, m)
+                }
+                _ => {
+                    let v = lane_speed(path, m);
+                    (length.get(&st.sheet).copied().unwrap_or(0.0) + gap_m) / v
+                }
+            };
+            let visits: Vec<(f64, f64)> = stays
+                .iter()
+                .filter(|st| st.module == m && steady.contains(&st.sheet))
+                .map(|st| (st.enter_s, busy(st).max(0.0)))
+                .collect();
+            let first = visits.first()?.0;
+            let end = visits.iter().map(|&(t, d)| t + d).fold(first, f64::max);
+            let total: f64 = visits.iter().map(|&(_, d)| d).sum();
+            (end > first).then(|| (path.modules[m].id.clone(), total / (end - first)))
+        })
+        .collect();
+    out.sort_by(|x, y| y.1.total_cmp(&x.1).then_with(|| x.0.cmp(&y.0)));
+    out
+}
+
+/// The slowest nip's top speed on a module's lanes, m/s.
+fn lane_speed(path: &topology::PaperPath, m: usize) -> f64 {
+    path.modules[m]
+        .lanes
+        .iter()
+        .flat_map(|&l| path.lanes[l].nips.iter().map(|n| n.v_max))
+        .fold(f64::INFINITY, f64::min)
+        .clamp(0.05, 1e3)
+}
