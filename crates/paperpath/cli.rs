@@ -81,11 +81,14 @@ paperpath check scenarios/default.ron --set 'jobs[0].sheets=Uniform(count: 40, f
     /// released while no other job's are, is planned on a cycle found when
     /// it arrives, or from the page at which every other job is planned
     /// (reported as `cycle`, with that page; `--set planner.cycles=false`
-    /// plans it sheet by sheet).
+    /// plans it sheet by sheet). `busiest` lists the scarce modules' loads
+    /// against their capacity in the steady state: the one near 100 % sets
+    /// the pace; `--svg` charts who holds them when.
     #[command(
         after_help = "Examples:\n  paperpath plan\n  paperpath plan scenarios/line-simplex.ron --json\n  \
 paperpath plan --set 'jobs[0].sheets=Uniform(count: 200, front: Mono)'\n  \
-paperpath plan scenarios/mixed-long.ron --set planner.cycles=false"
+paperpath plan scenarios/mixed-long.ron --set planner.cycles=false\n  \
+paperpath plan scenarios/mixed-long.ron --svg plan.svg"
     )]
     Plan(crate::cmd_plan::PlanArgs),
     /// Import an IPC-2008 PARC printer domain (and problem) as fixture (and scenario).
