@@ -35,8 +35,8 @@ fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let long = root.join("scenarios/mixed-long.ron");
     println!(
-        "{:<26} {:>7} {:>9} {:>9} {:>6} {:>16} {:>9} {:>9} {:>11}",
-        "job", "engines", "ppm", "bound", "%", "cycle", "p50 µs", "p99 µs", "max µs"
+        "{:<26} {:>7} {:>9} {:>9} {:>6} {:>16} {:>9} {:>9} {:>11}  {}",
+        "job", "engines", "ppm", "bound", "%", "cycle", "p50 µs", "p99 µs", "max µs", "busiest"
     );
     for (name, sheets) in MIXES {
         let mut ppm = [0.0; 2];
@@ -104,12 +104,25 @@ fn row(name: &str, engines: usize, r: &Value) -> f64 {
         .map_or("sheet by sheet".to_string(), |c| {
             format!("{} / {:.3} s", c["sheets"], f(&c["period_s"]))
         });
+    let busiest = r["utilization"].as_array().map_or(String::new(), |u| {
+        u.iter()
+            .take(2)
+            .map(|m| {
+                format!(
+                    "{} {:.0} %",
+                    m["module"].as_str().unwrap_or("?"),
+                    100.0 * f(&m["busy"])
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    });
     let checks = match (r["in_order"].as_bool(), r["violations"].as_u64()) {
         (Some(true), Some(0)) => "",
         _ => "  (NOT in order or violations!)",
     };
     println!(
-        "{:<26} {:>7} {:>9.1} {:>9.1} {:>6.1} {:>16} {:>9.1} {:>9.1} {:>11.1}{checks}",
+        "{:<26} {:>7} {:>9.1} {:>9.1} {:>6.1} {:>16} {:>9.1} {:>9.1} {:>11.1}  {busiest}{checks}",
         name,
         engines,
         ppm,
