@@ -35,8 +35,8 @@ fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let long = root.join("scenarios/mixed-long.ron");
     println!(
-        "{:<26} {:>7} {:>9} {:>9} {:>6} {:>16} {:>9} {:>9} {:>11}  {}",
-        "job", "engines", "ppm", "bound", "%", "cycle", "p50 µs", "p99 µs", "max µs", "busiest"
+        "{:<26} {:>7} {:>9} {:>9} {:>6} {:>16} {:>9} {:>9} {:>11}  busiest",
+        "job", "engines", "ppm", "bound", "%", "cycle", "p50 µs", "p99 µs", "max µs"
     );
     for (name, sheets) in MIXES {
         let mut ppm = [0.0; 2];
