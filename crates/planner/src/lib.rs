@@ -68,10 +68,13 @@
 //!    again they could only follow it to the tray; reported unserved if
 //!    their route enters a failed module), reports those in flight towards
 //!    a failed module, and plans the rest
-//!    again with the failed modules removed from every route: on a new cycle
-//!    when they are all of one repeating job (found without the failed
-//!    modules, its grid after the sheets in flight), else sheet by sheet (a
-//!    re-plan forgets the cycles of jobs whose sheets are not among them).
+//!    again with the failed modules removed from every route. A job keeps
+//!    its cycle when none of the cycle's routes enters a failed module (its
+//!    grid goes on: the sheets re-planned, and those planned after, land
+//!    where they would have); a job that loses its cycle gets a new one
+//!    when the sheets to re-plan are all its own (found without the failed
+//!    modules, its grid after the sheets in flight), else it goes on sheet
+//!    by sheet.
 //!
 //! ## Guarantees and limits
 //!

@@ -82,7 +82,26 @@ impl Planner for BuiltinPlanner<'_> {
             // Nothing not yet fed can be fed before now.
             r.release_ns = r.release_ns.max(now_ns + 1);
         }
-        fresh.anticipate_pending(&mut pending);
+        // A job's cycle stays (its grid goes on from the sheets it keeps)
+        // unless one of its routes enters a failed module; a job without
+        // one may get a new one.
+        if fresh.config.cycles {
+            for (&job, cycle) in &self.cycles {
+                let enters = cycle.slots.iter().any(|(c, _)| {
+                    c.route
+                        .lanes
+                        .iter()
+                        .any(|&l| failed.contains(&self.path.lanes[l].module))
+                });
+                if !enters {
+                    let adopted = fresh.adopt(cycle);
+                    fresh.cycles.insert(job, adopted);
+                }
+            }
+        }
+        if !pending.iter().any(|r| fresh.cycles.contains_key(&r.id.job)) {
+            fresh.anticipate_pending(&mut pending);
+        }
         for r in pending {
             match fresh.plan(&r) {
                 Ok(p) => report.replanned.push(p),

@@ -1,0 +1,77 @@
+//! A re-plan keeps the cycles of jobs it does not stop: the sheets planned
+//! after it land where they would have without it.
+
+mod common;
+
+use common::{Job, requests};
+use planner::verify::verify;
+use planner::{BuiltinPlanner, Planner, PlannerConfig, SheetPlan, SheetRequest};
+use topology::{Ink, PaperPath};
+
+fn parc() -> PaperPath {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    PaperPath::build(&spec).expect("valid fixture")
+}
+
+/// Plans a 48-sheet duplex job on its cycle sheet by sheet; after the
+/// first 24 are fed, re-plans with `failed` (if any) and plans the rest.
+fn plan_with_replan(path: &PaperPath, failed: Option<&str>) -> (Vec<SheetPlan>, usize, usize) {
+    let job = Job {
+        sheets: vec![(Ink::Mono, Some(Ink::Mono)); 48],
+        start_ms: 0.0,
+        spacing_ms: 100.0,
+    };
+    let reqs: Vec<SheetRequest> = requests(&[job], 0.2794);
+    let mut planner = BuiltinPlanner::new(path, PlannerConfig::default());
+    planner.prepare(&reqs);
+    planner.anticipate(&reqs);
+    assert_eq!(planner.cycles().len(), 1, "the job goes on a cycle");
+    let first: Vec<SheetPlan> = reqs[..24]
+        .iter()
+        .map(|r| planner.plan(r).expect("planned"))
+        .collect();
+    let mut unserved = 0;
+    if let Some(m) = failed {
+        let now = first.iter().map(|p| p.feed_ns).max().unwrap_or(0) + 1;
+        let m = path.module(m).expect("a module of the fixture");
+        let report = planner.replan(now, &[m]);
+        // Every sheet planned so far is fed: nothing to plan again.
+        assert!(report.replanned.is_empty());
+        unserved = report.unserved.len();
+    }
+    let cycles = planner.cycles().len();
+    for r in &reqs[24..] {
+        planner.plan(r).expect("planned");
+    }
+    let plans: Vec<SheetPlan> = planner.plans().cloned().collect();
+    let cfg = PlannerConfig::default();
+    let findings = verify(path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
+    assert!(findings.is_empty(), "{findings:?}");
+    (plans, cycles, unserved)
+}
+
+#[test]
+fn a_replan_elsewhere_leaves_a_job_on_its_cycle() {
+    let path = parc();
+    let (undisturbed, _, _) = plan_with_replan(&path, None);
+    // The job leaves by output-1: output-3 failing changes none of its routes.
+    let (replanned, cycles, unserved) = plan_with_replan(&path, Some("output-3"));
+    assert_eq!(unserved, 0);
+    assert_eq!(cycles, 1, "the cycle survives the re-plan");
+    assert_eq!(replanned, undisturbed);
+}
+
+#[test]
+fn a_replan_that_fails_a_module_on_the_cycle_drops_it_and_routes_around() {
+    let path = parc();
+    let (undisturbed, _, _) = plan_with_replan(&path, None);
+    // An engine of the cycle's routes fails (sheets in flight to it are
+    // lost): the rest is planned without it.
+    let engine = undisturbed[30].engines[0];
+    let id = path.modules[engine].id.clone();
+    let (replanned, cycles, _) = plan_with_replan(&path, Some(&id));
+    assert_eq!(cycles, 0, "the cycle used {id}");
+    for p in &replanned[24..] {
+        assert!(!p.engines.contains(&engine), "page {} uses {id}", p.id.page);
+    }
+}
