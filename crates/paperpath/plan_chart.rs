@@ -140,13 +140,12 @@ fn delivered(plans: &[planner::SheetPlan], bound_ppm: f64) -> Panel {
 }
 
 /// Steady-state load of each charted module against its capacity, busiest
-/// first, counted as the throughput bound counts capacity: per visit, an
-/// engine's image time, an inverter's whole stay plus the gap (it reverses
-/// one sheet at a time), a feeder's or output's pitch (sheet plus gap at its
-/// lane's speed).
-/// Over the sheets of the middle 80 % of tray arrivals (as `throughput_ppm`),
-/// the visits' total divided by the time from the first of them to the end
-/// of the last; 100 % is a module that sets the pace.
+/// first: over the visits of the sheets of the middle 80 % of tray arrivals
+/// (the sheets `throughput_ppm` counts), the mean capacity a visit uses
+/// ([`busy_s`], as the throughput bound counts it) times the visits per
+/// second (from the first visit's entry to the last's). 1.0 is a module
+/// taking sheets as fast as it can: it sets the pace. Modules with fewer
+/// than two such visits are left out.
 pub fn utilization(
     s: &LoadedScenario,
     requests: &[planner::SheetRequest],
@@ -156,16 +155,17 @@ pub fn utilization(
     let mut done: Vec<(u64, planner::SheetId)> = plans.iter().map(|p| (p.done_ns, p.id)).collect();
     done.sort_unstable();
     let n = done.len();
-    if n < 2 {
-        return Vec::new();
-    }
     let (a, b) = if n >= 10 {
         (n / 10, n - 1 - n / 10)
     } else {
-        (0, n - 1)
+        (0, n.saturating_sub(1))
     };
-    let steady: std::collections::HashSet<planner::SheetId> =
-        done[a..=b].iter().map(|&(_, id)| id).collect();
+    let steady: std::collections::HashSet<planner::SheetId> = done
+        .get(a..=b)
+        .unwrap_or(&[])
+        .iter()
+        .map(|&(_, id)| id)
+        .collect();
     let length: std::collections::HashMap<planner::SheetId, f64> =
         requests.iter().map(|r| (r.id, r.length_m)).collect();
     let gap_m = s.scenario.planner.min_gap_mm * 1e-3;
@@ -173,29 +173,58 @@ pub fn utilization(
     let mut out: Vec<(String, f64)> = rows(path)
         .into_iter()
         .filter_map(|m| {
-            let busy = |st: &planner::verify::Stay| match path.modules[m].kind {
-                ModuleKind::MarkingEngine { image_time_ms, .. } => image_time_ms * 1e-3,
-                ModuleKind::Inverter { .. } => {
-                    st.leave_s - st.enter_s + gap_m / lane_speed(path, m)
-                }
-                _ => {
-                    let v = lane_speed(path, m);
-                    (length.get(&st.sheet).copied().unwrap_or(0.0) + gap_m) / v
-                }
-            };
             let visits: Vec<(f64, f64)> = stays
                 .iter()
                 .filter(|st| st.module == m && steady.contains(&st.sheet))
-                .map(|st| (st.enter_s, busy(st).max(0.0)))
+                .map(|st| {
+                    let sheet_m = length.get(&st.sheet).copied().unwrap_or(0.0);
+                    (st.enter_s, busy_s(path, m, st, sheet_m, gap_m))
+                })
                 .collect();
-            let first = visits.first()?.0;
-            let end = visits.iter().map(|&(t, d)| t + d).fold(first, f64::max);
-            let total: f64 = visits.iter().map(|&(_, d)| d).sum();
-            (end > first).then(|| (path.modules[m].id.clone(), total / (end - first)))
+            let k = visits.len();
+            let span = visits.last()?.0 - visits.first()?.0;
+            (k >= 2 && span > 0.0).then(|| {
+                let mean: f64 = visits.iter().map(|v| v.1).sum::<f64>() / k as f64;
+                (path.modules[m].id.clone(), mean * (k - 1) as f64 / span)
+            })
         })
         .collect();
     out.sort_by(|x, y| y.1.total_cmp(&x.1).then_with(|| x.0.cmp(&y.0)));
     out
+}
+
+/// Capacity one visit uses, s, as the throughput bound counts it: an
+/// engine's image time or its process time for a sheet and gap, whichever
+/// is longer; an inverter's stay plus the gap (it reverses one sheet at a
+/// time); a feeder's or output's pitch (sheet plus gap at its lane's speed),
+/// or its feed interval or lane spacing if longer.
+fn busy_s(
+    path: &topology::PaperPath,
+    m: usize,
+    stay: &planner::verify::Stay,
+    sheet_m: f64,
+    gap_m: f64,
+) -> f64 {
+    let v = lane_speed(path, m);
+    let pitch = (sheet_m + gap_m) / v;
+    let spacing = path.modules[m]
+        .lanes
+        .iter()
+        .filter_map(|&l| path.lanes[l].min_spacing_ns)
+        .max()
+        .map_or(0.0, |ns| ns as f64 * 1e-9);
+    match path.modules[m].kind {
+        ModuleKind::MarkingEngine {
+            image_time_ms,
+            process_speed_mps,
+            ..
+        } => (image_time_ms * 1e-3).max((sheet_m + gap_m) / process_speed_mps),
+        ModuleKind::Inverter { .. } => (stay.leave_s - stay.enter_s).max(0.0) + gap_m / v,
+        ModuleKind::Feeder {
+            feed_interval_ms, ..
+        } => pitch.max(feed_interval_ms * 1e-3).max(spacing),
+        _ => pitch.max(spacing),
+    }
 }
 
 /// The slowest nip's top speed on a module's lanes, m/s.

@@ -75,3 +75,53 @@ fn a_replan_that_fails_a_module_on_the_cycle_drops_it_and_routes_around() {
         assert!(!p.engines.contains(&engine), "page {} uses {id}", p.id.page);
     }
 }
+
+#[test]
+fn a_replan_frees_the_output_of_a_job_whose_sheets_are_all_kept() {
+    // A short simplex job, then a duplex job on its cycle to the same
+    // output; re-planned (nothing failed) once the first job is fed whole:
+    // the second job goes on where it was, not sheet by sheet behind a
+    // stale hold of the finished job on their output.
+    let path = parc();
+    let jobs = [
+        Job {
+            sheets: vec![(Ink::Mono, None); 10],
+            start_ms: 0.0,
+            spacing_ms: 100.0,
+        },
+        Job {
+            sheets: vec![(Ink::Mono, Some(Ink::Mono)); 40],
+            start_ms: 3000.0,
+            spacing_ms: 100.0,
+        },
+    ];
+    let reqs = requests(&jobs, 0.2794);
+    let cfg = PlannerConfig::default();
+    let mut planner = BuiltinPlanner::new(&path, cfg.clone());
+    let before: Vec<SheetPlan> = planner::plan_stream(&mut planner, &reqs)
+        .into_iter()
+        .map(|p| p.expect("every sheet planned"))
+        .collect();
+    assert!(
+        planner.cycles().iter().any(|c| c.0 == 1),
+        "the duplex job is on a cycle"
+    );
+    let fed_first = before
+        .iter()
+        .filter(|p| p.id.job == 0)
+        .map(|p| p.feed_ns)
+        .max();
+    let now = fed_first.unwrap_or(0) + 1;
+    let report = planner.replan(now, &[]);
+    assert!(report.unserved.is_empty(), "{:?}", report.unserved);
+    let after: Vec<SheetPlan> = planner.plans().cloned().collect();
+    let findings = verify(&path, &reqs, &after, cfg.min_gap_m, cfg.forward_only);
+    assert!(findings.is_empty(), "{findings:?}");
+    let last = |ps: &[SheetPlan]| ps.iter().map(|p| p.done_ns).max().unwrap_or(0);
+    assert_eq!(
+        last(&after),
+        last(&before),
+        "re-planned {}",
+        report.replanned.len()
+    );
+}

@@ -70,11 +70,13 @@ impl Planner for BuiltinPlanner<'_> {
             *last = (*last).max(plan.done_ns);
             fresh.job_output.insert(plan.id.job, plan.output);
             *fresh.planned.entry(plan.id.job).or_insert(0) += 1;
+            sheets.insert(plan.id.job, r.job_sheets);
             if fresh.planned[&plan.id.job] < r.job_sheets {
                 fresh.lock.insert(plan.output, plan.id.job);
             }
             fresh.committed.push((r, plan, holds));
         }
+        // A job whose sheets are all kept (or lost) holds no output.
         let done = |j: &usize| fresh.planned.get(j) >= sheets.get(j);
         let finished: Vec<usize> = sheets.keys().copied().filter(done).collect();
         fresh.lock.retain(|_, j| !finished.contains(j));
