@@ -152,6 +152,14 @@ fn svg_chart_has_a_bar_for_every_stay_in_a_charted_module() {
         .filter(|m| charted(m.as_str().unwrap()))
         .count();
     assert_eq!(svg.matches("<path ").count(), visits);
+    // The same plan draws the same bytes.
+    let again = dir.join("again.svg");
+    let out = paperpath(&["plan", "--svg", again.to_str().unwrap()]);
+    assert!(out.status.success());
+    assert!(
+        std::fs::read(&again).unwrap() == svg.as_bytes(),
+        "chart differs between runs"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 
