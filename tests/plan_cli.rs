@@ -210,3 +210,22 @@ fn utilization_of_the_binding_module_matches_the_throughput() {
         v["utilization"]
     );
 }
+
+#[test]
+fn run_is_the_readme_main_job_and_plans_like_plan() {
+    let strip = |mut v: serde_json::Value| {
+        v.as_object_mut().unwrap().remove("planning_time_us");
+        v
+    };
+    let out = paperpath(&["run", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let run: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    assert_eq!(strip(run), strip(plan_json(&[])));
+    let human = paperpath(&["run"]);
+    assert!(human.status.success());
+    assert!(String::from_utf8_lossy(&human.stdout).contains("plan of 'default'"));
+}

@@ -91,6 +91,16 @@ paperpath plan scenarios/mixed-long.ron --set planner.cycles=false\n  \
 paperpath plan scenarios/mixed-long.ron --svg plan.svg"
     )]
     Plan(crate::cmd_plan::PlanArgs),
+    /// Run the main job on a scenario (the embedded default when none).
+    ///
+    /// Today this plans every sheet and reports, exactly as `plan` does
+    /// (same flags and output): the discrete-event simulation of the sheets
+    /// through the paper path, with sensors, CAN latency, disturbances and
+    /// jams, is not built yet and will run here after the planner.
+    #[command(
+        after_help = "Examples:\n  paperpath run\n  paperpath run scenarios/mixed-long.ron --svg plan.svg"
+    )]
+    Run(crate::cmd_plan::PlanArgs),
     /// Import an IPC-2008 PARC printer domain (and problem) as fixture (and scenario).
     #[command(name = "import-ipc")]
     ImportIpc(crate::cmd_import::ImportArgs),

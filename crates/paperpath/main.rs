@@ -60,7 +60,7 @@ fn main() -> ExitCode {
         cli::Command::Check(args) => cmd_check::run(&args),
         cli::Command::Draw(args) => cmd_draw::run(&args),
         cli::Command::ImportIpc(args) => cmd_import::run(&args),
-        cli::Command::Plan(args) => cmd_plan::run(&args),
+        cli::Command::Plan(args) | cli::Command::Run(args) => cmd_plan::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
