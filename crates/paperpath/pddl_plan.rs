@@ -16,9 +16,11 @@ use std::path::{Component, Path, PathBuf};
 use std::sync::Arc;
 use topology::PaperPath;
 
-/// Ticks between dependent happenings of a written plan (VAL's default
-/// tolerance is 0.01).
-pub const EPSILON_TICKS: f64 = 0.02;
+/// Ticks between dependent happenings of a written plan: VAL's default
+/// tolerance, the separation the reference TAMER plans use too
+/// (`benches/ipc_reference`); VAL accepts all 30 problems' plans with it
+/// (checked in CI by `tests/ipc_val.rs`).
+pub const EPSILON_TICKS: f64 = 0.01;
 
 /// Ticks added to the end of every imported resource hold in the planner:
 /// room for the written plan's `EPSILON_TICKS` steps, which delay a sheet's
