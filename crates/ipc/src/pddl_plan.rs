@@ -7,7 +7,9 @@
 //! part of the group is written, `initialize` and the resource-release
 //! parts (`X-1`, ...) included, with its parameters bound from the sheet's
 //! state (`Sideup`, `Oppositeside`, the problem's `Hasimage` goals,
-//! `Prevsheet`).
+//! `Prevsheet`) — except a release part that nothing after it needs (the
+//! last holder's release of a resource: the goal does not ask for free
+//! resources), which would only stretch the makespan.
 //!
 //! ## Timing
 //!
@@ -227,7 +229,43 @@ pub fn write_plan(
         }
     }
     relax(&mut nodes, eps)?;
-    Ok(render(table, init, &nodes, &entries))
+    let skip = idle_releases(table, &nodes, &holds);
+    Ok(render(table, init, &nodes, &entries, &skip))
+}
+
+/// Release parts no later happening needs: every resource they release is
+/// taken by no later holder, nothing waits for them, and their only
+/// positive effects make resources `Available` (the goal asks for sheets
+/// stacked and imaged, not for resources free). Left out of the plan, they
+/// do not stretch its makespan past the last sheet's stacking.
+fn idle_releases(
+    table: &ActionTable,
+    nodes: &[Node],
+    holds: &[(String, i64, usize, usize, When)],
+) -> Vec<bool> {
+    let mut needed = vec![false; nodes.len()];
+    for n in nodes {
+        for &(m, _) in &n.after {
+            needed[m] = true;
+        }
+    }
+    // `holds` is sorted by resource, then planned take: a release is idle
+    // only if it ends the last hold of every resource it releases.
+    let mut last_of: HashMap<usize, bool> = HashMap::new();
+    for (k, h) in holds.iter().enumerate() {
+        let last = holds.get(k + 1).is_none_or(|next| next.0 != h.0);
+        let e = last_of.entry(h.3).or_insert(true);
+        *e = *e && last;
+    }
+    let pure = |n: &Node| {
+        table.domain.actions[n.action]
+            .effects
+            .iter()
+            .all(|(_, l)| !l.positive || eq_name(&l.predicate, "Available"))
+    };
+    (0..nodes.len())
+        .map(|k| last_of.get(&k) == Some(&true) && !needed[k] && pure(&nodes[k]))
+        .collect()
 }
 
 /// Starts every node at its earliest time after its dependencies, sweeping
@@ -266,7 +304,13 @@ fn time(t: i64) -> String {
     format!("{}.{:03}", t / 1000, t % 1000)
 }
 
-fn render(table: &ActionTable, init: Option<usize>, nodes: &[Node], entries: &[usize]) -> PddlPlan {
+fn render(
+    table: &ActionTable,
+    init: Option<usize>,
+    nodes: &[Node],
+    entries: &[usize],
+    skip: &[bool],
+) -> PddlPlan {
     let mut lines: Vec<(i64, usize, String)> = Vec::new();
     if let Some(i) = init {
         let d = units(table.domain.actions[i].duration);
@@ -276,7 +320,7 @@ fn render(table: &ActionTable, init: Option<usize>, nodes: &[Node], entries: &[u
             format!("0.000: ({}) [{}]", table.domain.actions[i].name, time(d)),
         ));
     }
-    for (k, n) in nodes.iter().enumerate() {
+    for (k, n) in nodes.iter().enumerate().filter(|&(k, _)| !skip[k]) {
         let a = &table.domain.actions[n.action];
         let call = std::iter::once(a.name.as_str())
             .chain(n.args.iter().map(String::as_str))
@@ -288,7 +332,9 @@ fn render(table: &ActionTable, init: Option<usize>, nodes: &[Node], entries: &[u
     lines.sort_by_key(|l| (l.0, l.1));
     let end = nodes
         .iter()
-        .map(|n| n.at(When::End))
+        .zip(skip)
+        .filter(|&(_, &s)| !s)
+        .map(|(n, _)| n.at(When::End))
         .chain(init.map(|i| units(table.domain.actions[i].duration)))
         .max()
         .unwrap_or(0);
@@ -369,7 +415,18 @@ mod tests {
         let plan = write_plan(&t, TINY_PROBLEM, &runs, 0.02).unwrap();
         let all = lines(&plan.text);
         assert_eq!(all[0], (0.0, "initialize".to_string()));
-        assert_eq!(plan.actions, 1 + 2 * 7, "{}", plan.text);
+        // Seven parts per sheet, but the last sheet's releases of the feed
+        // and the drum free them for nobody: left out.
+        assert_eq!(plan.actions, 1 + 2 * 7 - 2, "{}", plan.text);
+        let calls: Vec<&str> = all.iter().map(|(_, c)| c.as_str()).collect();
+        assert!(
+            calls.contains(&"Feed-Feed-Letter-1 s1")
+                && calls.contains(&"Eng-SimplexMono-Letter-1 s1")
+        );
+        assert!(
+            !calls.contains(&"Feed-Feed-Letter-1 s2")
+                && !calls.contains(&"Eng-Simplex-Letter-1 s2")
+        );
         assert_eq!(
             start(&all, "Feed-Feed-Letter-0 s1"),
             0.02,
