@@ -229,3 +229,22 @@ fn run_is_the_readme_main_job_and_plans_like_plan() {
     assert!(human.status.success());
     assert!(String::from_utf8_lossy(&human.stdout).contains("plan of 'default'"));
 }
+
+#[test]
+fn one_sheet_has_no_steady_state_load_but_still_a_chart() {
+    let dir = std::env::temp_dir().join(format!("paperpath-plan-one-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("one.svg");
+    let v = plan_json(&[
+        "scenarios/line-simplex.ron",
+        "--set",
+        "jobs[0].sheets=Uniform(count: 1, front: Mono)",
+        "--svg",
+        file.to_str().unwrap(),
+    ]);
+    assert_eq!(v["sheets"], 1);
+    assert_eq!(v["utilization"], serde_json::json!([]));
+    let svg = std::fs::read_to_string(&file).expect("chart written");
+    assert!(svg.contains(">engine<") && svg.ends_with("</svg>\n"));
+    std::fs::remove_dir_all(&dir).ok();
+}
