@@ -10,6 +10,13 @@ fn paperpath(args: &[&str]) -> Output {
         .expect("run paperpath")
 }
 
+/// A fresh directory for one test's output files.
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("paperpath-plan-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
 fn plan_json(args: &[&str]) -> serde_json::Value {
     let mut all = vec!["plan", "--json"];
     all.extend_from_slice(args);
@@ -118,8 +125,7 @@ fn colour_on_a_mono_printer_is_bad_input() {
 
 #[test]
 fn svg_chart_has_a_bar_for_every_stay_in_a_charted_module() {
-    let dir = std::env::temp_dir().join(format!("paperpath-plan-svg-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("svg");
     let file = dir.join("plan.svg");
     let file_s = file.to_str().unwrap();
     let v = plan_json(&["--svg", file_s]);
@@ -232,8 +238,7 @@ fn run_is_the_readme_main_job_and_plans_like_plan() {
 
 #[test]
 fn one_sheet_has_no_steady_state_load_but_still_a_chart() {
-    let dir = std::env::temp_dir().join(format!("paperpath-plan-one-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("one");
     let file = dir.join("one.svg");
     let v = plan_json(&[
         "scenarios/line-simplex.ron",

@@ -66,6 +66,16 @@ pub struct Outcome {
     pub cycles: Vec<(usize, usize, u64, usize)>,
 }
 
+impl Outcome {
+    /// The sheets that were planned, in request order.
+    pub fn planned(&self) -> Vec<SheetPlan> {
+        self.plans
+            .iter()
+            .filter_map(|p| p.as_ref().ok().cloned())
+            .collect()
+    }
+}
+
 /// Plans every sheet of `s`, timing each, under the rules of the machine
 /// it was imported from, if any.
 pub fn plan_all(s: &LoadedScenario, rules: Option<Arc<ImportedRules>>) -> Outcome {
@@ -218,11 +228,7 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
 
 fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
     let path = &s.fixture.paper_path;
-    let ok: Vec<SheetPlan> = o
-        .plans
-        .iter()
-        .filter_map(|p| p.as_ref().ok().cloned())
-        .collect();
+    let ok = o.planned();
     let unplanned = o
         .plans
         .iter()

@@ -201,7 +201,10 @@ pub fn draw_svg(spec: &FixtureSpec) -> String {
     // Lanes, one multi-line per class.
     let mut lines: Vec<(Class, Vec<Pt>)> = Class::ALL.iter().map(|&c| (c, Vec::new())).collect();
     for (m, lanes) in placed.iter().enumerate() {
-        let slot = &mut lines.iter_mut().find(|(c, _)| *c == classes[m]).unwrap().1;
+        // `Class::ALL` lists every class, so every module's has a slot.
+        let Some((_, slot)) = lines.iter_mut().find(|(c, _)| *c == classes[m]) else {
+            continue;
+        };
         for p in lanes {
             push_run(slot, p);
         }

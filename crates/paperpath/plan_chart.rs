@@ -31,11 +31,7 @@ const HALF_BAR: f64 = 0.35;
 /// The chart of `outcome`, as an SVG document.
 pub fn svg(s: &LoadedScenario, outcome: &Outcome, bound_ppm: f64) -> String {
     let path = &s.fixture.paper_path;
-    let plans: Vec<_> = outcome
-        .plans
-        .iter()
-        .filter_map(|p| p.as_ref().ok().cloned())
-        .collect();
+    let plans = outcome.planned();
     let stays = planner::verify::stays(
         path,
         &outcome.requests,
