@@ -203,6 +203,41 @@ impl BuiltinPlanner<'_> {
     ) -> Option<Cycle> {
         let m = cands.len();
         let mut table = self.reservations.emptied();
+        let layout = Layout::of(cands, period);
+        let mut placed: Vec<Option<Placed>> = vec![None; m];
+        for &j in order {
+            let (lo, hi) = layout.window(&placed, j)?;
+            let mut best: Option<(u64, u32, Vec<u64>, &Arc<Candidate>)> = None;
+            for c in &cands[j] {
+                let shifts = BuiltinPlanner::fit_in(&table, c, 0, lo.saturating_sub(c.tray_ns));
+                let done = shifts.last().copied().unwrap_or(0) + c.tray_ns;
+                if hi.is_some_and(|h| done >= h)
+                    || best.as_ref().is_some_and(|b| (b.0, b.1) <= (done, c.waste))
+                    || layout.meets_own_copies(c, &shifts)
+                {
+                    continue;
+                }
+                best = Some((done, c.waste, shifts, c));
+            }
+            let (done, _, shifts, c) = best?;
+            layout.commit(&mut table, c, &shifts);
+            placed[j] = Some((Arc::clone(c), shifts, done));
+        }
+        layout.cycle(placed)
+    }
+}
+
+/// What a placement in the modulo table needs besides the slots: the
+/// period, how many copies of each slot to commit either side, and the
+/// shortest spacing at the tray.
+struct Layout {
+    period: u64,
+    copies: i64,
+    spacing: u64,
+}
+
+impl Layout {
+    fn of(cands: &[Vec<Arc<Candidate>>], period: u64) -> Self {
         let longest = cands.iter().flatten().map(|c| c.tray_ns).max().unwrap_or(0);
         let copies = (longest / period.max(1) + 2) as i64;
         // The shortest spacing at the tray: the output's last nip hold.
@@ -217,62 +252,70 @@ impl BuiltinPlanner<'_> {
             })
             .min()
             .unwrap_or(1);
-        let mut placed: Vec<Option<Placed>> = vec![None; m];
-        // Spacings to keep free towards a placed slot `d` slots away: none
-        // next to it (the output's holds keep that gap), else one per gap.
-        let gaps = |d: usize| if d > 1 { d as u64 } else { 0 };
-        for &j in order {
-            // Exit window from the nearest placed slots before and after j
-            // (cyclically, a copy one period away).
-            let before = (1..m).find_map(|d| {
-                let i = (j + m - d) % m;
-                let shift = if i < j { 0 } else { period };
-                placed[i].as_ref().map(|p| (p.2.checked_sub(shift), d))
-            });
-            let after = (1..m).find_map(|d| {
-                let i = (j + d) % m;
-                let shift = if i > j { 0 } else { period };
-                placed[i].as_ref().map(|p| (p.2 + shift, d))
-            });
-            let lo = match before {
-                Some((Some(e), d)) => e + 1 + gaps(d) * spacing,
-                Some((None, _)) => return None,
-                None => ORIGIN,
-            };
-            let hi = after.map(|(e, d)| e.saturating_sub(gaps(d) * spacing));
-            let mut best: Option<(u64, u32, Vec<u64>, &Arc<Candidate>)> = None;
-            for c in &cands[j] {
-                let shifts = BuiltinPlanner::fit_in(&table, c, 0, lo.saturating_sub(c.tray_ns));
-                let done = shifts.last().copied().unwrap_or(0) + c.tray_ns;
-                if hi.is_some_and(|h| done >= h)
-                    || best.as_ref().is_some_and(|b| (b.0, b.1) <= (done, c.waste))
-                {
-                    continue;
-                }
-                let at: Vec<(u64, u64)> = c
-                    .hold_segs
-                    .iter()
-                    .map(|&(a, b)| (shifts[a], shifts[b]))
-                    .collect();
-                if Reservations::meets_own_copies(&c.compiled, &at, period) {
-                    continue;
-                }
-                best = Some((done, c.waste, shifts, c));
-            }
-            let (done, _, shifts, c) = best?;
-            for (h, &(a, b)) in c.compiled.iter().zip(&c.hold_segs) {
-                for q in -copies..=copies {
-                    let d = q * period as i64;
-                    let (sa, sb) = (shifts[a] as i64 + d, shifts[b] as i64 + d);
-                    table.commit_split(h, sa as u64, sb as u64);
-                }
-            }
-            placed[j] = Some((Arc::clone(c), shifts, done));
+        Layout {
+            period,
+            copies,
+            spacing,
         }
+    }
+
+    /// Exit window `[lo, hi)` of slot `j` from the nearest placed slots
+    /// before and after it (cyclically, a copy one period away), keeping one
+    /// output spacing per gap towards a placed slot `d ≥ 2` slots away (next
+    /// to it, the output's holds keep the gap); `None` if none is left.
+    fn window(&self, placed: &[Option<Placed>], j: usize) -> Option<(u64, Option<u64>)> {
+        let (m, period) = (placed.len(), self.period);
+        let gaps = |d: usize| if d > 1 { d as u64 } else { 0 };
+        let before = (1..m).find_map(|d| {
+            let i = (j + m - d) % m;
+            let shift = if i < j { 0 } else { period };
+            placed[i].as_ref().map(|p| (p.2.checked_sub(shift), d))
+        });
+        let after = (1..m).find_map(|d| {
+            let i = (j + d) % m;
+            let shift = if i > j { 0 } else { period };
+            placed[i].as_ref().map(|p| (p.2 + shift, d))
+        });
+        let lo = match before {
+            Some((Some(e), d)) => e + 1 + gaps(d) * self.spacing,
+            Some((None, _)) => return None,
+            None => ORIGIN,
+        };
+        let hi = after.map(|(e, d)| e.saturating_sub(gaps(d) * self.spacing));
+        if hi.is_some_and(|h| h <= lo) {
+            return None;
+        }
+        Some((lo, hi))
+    }
+
+    /// Whether `c` at `shifts` meets its own copies one or more periods on.
+    fn meets_own_copies(&self, c: &Candidate, shifts: &[u64]) -> bool {
+        let at: Vec<(u64, u64)> = c
+            .hold_segs
+            .iter()
+            .map(|&(a, b)| (shifts[a], shifts[b]))
+            .collect();
+        Reservations::meets_own_copies(&c.compiled, &at, self.period)
+    }
+
+    /// Commits `c` at `shifts` and its copies `copies` periods either side.
+    fn commit(&self, table: &mut Reservations, c: &Candidate, shifts: &[u64]) {
+        for (h, &(a, b)) in c.compiled.iter().zip(&c.hold_segs) {
+            for q in -self.copies..=self.copies {
+                let d = q * self.period as i64;
+                let (sa, sb) = (shifts[a] as i64 + d, shifts[b] as i64 + d);
+                table.commit_split(h, sa as u64, sb as u64);
+            }
+        }
+    }
+
+    /// The cycle of the slots placed, if all are, in page order within the
+    /// cycle and into the next one.
+    fn cycle(&self, placed: Vec<Option<Placed>>) -> Option<Cycle> {
         let placed: Vec<Placed> = placed.into_iter().collect::<Option<_>>()?;
-        // Page order within the cycle and into the next one.
+        let m = placed.len();
         let in_order = placed.windows(2).all(|w| w[0].2 < w[1].2);
-        if !in_order || placed[m - 1].2 >= placed[0].2 + period {
+        if !in_order || placed[m - 1].2 >= placed[0].2 + self.period {
             return None;
         }
         let feed0 = placed[0].1[0] as i64;
@@ -281,7 +324,7 @@ impl BuiltinPlanner<'_> {
             .map(|(c, s, _)| (c, s.iter().map(|&x| x as i64 - feed0).collect()))
             .collect();
         Some(Cycle {
-            period,
+            period: self.period,
             slots,
             base: None,
             start: 0,
