@@ -24,7 +24,10 @@
 //!    (`topology::PaperPath::fastest_route`). Built once, cached.
 //! 2. **Shape.** On each route the sheet's timing shape is fixed: boundary
 //!    speeds from nip limits, engine process speeds and acceleration passes;
-//!    the shortest feasible duration per lane ([`shape`]). From it, the
+//!    the shortest feasible duration per lane ([`shape`]). While any part of
+//!    the sheet is in an engine it moves at the process speed all along
+//!    (constant-speed legs, then a CAIF leg that coasts until the trail has
+//!    left the engine). From it, the
 //!    intervals (relative to the feed time) in which the sheet holds each
 //!    module (lead in → trail out, plus the minimum gap and a director's
 //!    switch time), each engine's imaging (image time), feeders and shared

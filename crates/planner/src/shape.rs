@@ -7,10 +7,16 @@
 //! from the neighbouring ports within `a_max` (a forward and a backward pass,
 //! as in velocity planning). The sheet starts from rest in the feeder.
 //! Durations: the shortest feasible one for the lane's law (or the imported
-//! `transit_ms`, when the fixture gives it).
+//! `transit_ms`, when the fixture gives it), except while the sheet is in an
+//! engine: it moves at the process speed throughout, not merely at the ports
+//! ([`imaging`]: constant-speed legs, then a CAIF leg that coasts until the
+//! trail has left the engine).
+
+mod imaging;
 
 use crate::request::LawChoice;
 use control::{Law, Limits, Transfer, Waypoint};
+use imaging::{Imaging, coast_duration, imaging, speed_profile};
 use topology::{ModuleKind, PaperPath, Route};
 
 /// One lane crossing of the lead edge.
@@ -69,7 +75,9 @@ impl Shape {
     pub fn rests(path: &PaperPath, route: &Route, sheet_m: f64) -> Vec<Rest> {
         let mut port_m = route.starts_m.clone();
         port_m.push(route.length_m);
-        let fixed = process_speeds(path, route, &port_m, sheet_m);
+        let Some(Imaging { fixed, .. }) = imaging(path, route, &port_m, sheet_m) else {
+            return Vec::new();
+        };
         [Rest::Inverter, Rest::Rejoin]
             .into_iter()
             .filter(|&r| !rest_ports(path, route, sheet_m, &fixed, r).is_empty())
@@ -89,28 +97,26 @@ impl Shape {
         let mut port_m = route.starts_m.clone();
         port_m.push(route.length_m);
         let grip = gripping_limits(path, route, &port_m, sheet_m);
-        let fixed = process_speeds(path, route, &port_m, sheet_m);
+        let Imaging { fixed, coast } = imaging(path, route, &port_m, sheet_m)?;
         let buffers = rest.map_or_else(Vec::new, |r| rest_ports(path, route, sheet_m, &fixed, r));
         // Ports where the sheet stops: its rests, and the exit of any
         // inverter whose dwell the sheet cannot spend there at speed.
         let mut stops = buffers.clone();
         let mut held_dwell = false;
+        let fixed_process = fixed.clone();
         for _ in 0..=n {
             let mut fixed = fixed.clone();
             for &b in &stops {
                 fixed[b] = Some(0.0);
             }
-            let speeds = speed_profile(route, path, &grip, &fixed)?;
-            match legs(
-                path,
-                route,
-                &grip,
-                &speeds,
-                &stops,
-                laws,
-                forward_only,
-                held_dwell,
-            ) {
+            let speeds = speed_profile(route, path, &grip, &fixed, &coast)?;
+            let at = Along {
+                grip: &grip,
+                speeds: &speeds,
+                process: &fixed_process,
+                coast: &coast,
+            };
+            match legs(path, route, &at, &stops, laws, forward_only, held_dwell) {
                 Ok((legs, port_ns)) => {
                     return Some(Shape {
                         legs,
@@ -213,17 +219,16 @@ impl Shape {
 /// inverter's dwell is spent in the leg after a stop at its exit, else in
 /// the inverter's own leg). `Err(Some(j))`: an inverter ending at port `j`
 /// cannot absorb its dwell at speed; `Err(None)`: no law fits.
-#[allow(clippy::too_many_arguments)]
 fn legs(
     path: &PaperPath,
     route: &Route,
-    grip: &[Limits],
-    speeds: &[f64],
+    at: &Along<'_>,
     stops: &[usize],
     laws: &dyn Fn(usize) -> LawChoice,
     forward_only: bool,
     held_dwell: bool,
 ) -> Result<(Vec<Leg>, Vec<u64>), Option<usize>> {
+    let (grip, speeds) = (at.grip, at.speeds);
     let n = route.lanes.len();
     let mut legs = Vec::with_capacity(n);
     let mut port_ns = vec![0u64];
@@ -254,6 +259,30 @@ fn legs(
             && t > dt_ns
         {
             dt_ns = t;
+        } else if let Some(v) = at.imaging(path, route, i) {
+            // Part of the sheet is in an engine all along: the lead moves at
+            // the process speed, not merely passes the ports at it.
+            dt_ns = dt_ns.max(((length_m / v * 1e9).ceil() as u64).max(1));
+        } else if let Some((_, d)) = at.coast[i] {
+            // The trail leaves an engine `d` into this leg: coast until it
+            // has, then one ramp (CAIF, whatever the module's law).
+            if dwell > 0.0 || after_stop || path.lanes[lane].transit_ns.is_some() {
+                return Err(None);
+            }
+            let t = coast_duration(speeds[i], speeds[i + 1], length_m, d, &limits).ok_or(None)?;
+            let dt_ns = ((t * 1e9).ceil() as u64).max(1);
+            legs.push(Leg {
+                lane,
+                v_in: speeds[i],
+                v_out: speeds[i + 1],
+                length_m,
+                duration_ns: dt_ns,
+                limits,
+                law: Law::Caif,
+                held_dwell_ns: 0,
+            });
+            port_ns.push(port_ns[i] + dt_ns);
+            continue;
         }
         let (law, dt_ns) = if after_stop {
             // From rest: CAIF (hold still, ramp, coast), so any extra wait
@@ -309,6 +338,30 @@ fn legs(
         port_ns.push(port_ns[i] + dt_ns);
     }
     Ok((legs, port_ns))
+}
+
+/// What [`legs`] needs along the route: the nips' limits per lane, the
+/// speed at each port, the process speed imposed at each port and, per leg,
+/// the coast at a process speed that must open it (see [`imaging`]).
+struct Along<'a> {
+    grip: &'a [Limits],
+    speeds: &'a [f64],
+    process: &'a [Option<f64>],
+    coast: &'a [Option<(f64, f64)>],
+}
+
+impl Along<'_> {
+    /// The process speed of leg `i` if some part of the sheet is in an
+    /// engine throughout it (the same process speed at both of its ports,
+    /// and the lane has no imported transit time of its own).
+    fn imaging(&self, path: &PaperPath, route: &Route, i: usize) -> Option<f64> {
+        match (self.process[i], self.process[i + 1]) {
+            (Some(a), Some(b)) if a == b && path.lanes[route.lanes[i]].transit_ns.is_none() => {
+                Some(a)
+            }
+            _ => None,
+        }
+    }
 }
 
 /// The law of one transfer of duration `dt_ns` (the shortest forward one,
@@ -470,72 +523,4 @@ fn rest_ports(
             })
             .collect(),
     }
-}
-
-/// Process speed imposed at each port: while any part of the sheet is in an
-/// engine (lead from the engine's entry to its exit plus a sheet length).
-fn process_speeds(
-    path: &PaperPath,
-    route: &Route,
-    port_m: &[f64],
-    sheet_m: f64,
-) -> Vec<Option<f64>> {
-    let mut fixed = vec![None; port_m.len()];
-    for (i, &lane) in route.lanes.iter().enumerate() {
-        if let ModuleKind::MarkingEngine {
-            process_speed_mps, ..
-        } = path.modules[path.lanes[lane].module].kind
-        {
-            let (z0, z1) = (port_m[i], port_m[i + 1] + sheet_m);
-            for (j, &x) in port_m.iter().enumerate() {
-                if x >= z0 - 1e-12 && x <= z1 + 1e-12 {
-                    fixed[j] = Some(process_speed_mps);
-                }
-            }
-        }
-    }
-    fixed
-}
-
-/// Boundary speeds: caps from the nips, fixed process speeds, rest at the
-/// feeder, then forward and backward acceleration passes.
-fn speed_profile(
-    route: &Route,
-    path: &PaperPath,
-    grip: &[Limits],
-    fixed: &[Option<f64>],
-) -> Option<Vec<f64>> {
-    let n = route.lanes.len();
-    let mut v: Vec<f64> = (0..=n)
-        .map(|j| {
-            let cap = |i: usize| {
-                let lane = &path.lanes[route.lanes[i]];
-                let nominal = lane
-                    .transit_ns
-                    .map_or(f64::INFINITY, |t| lane.length_m / (t.max(1) as f64 * 1e-9));
-                grip[i].v_max.min(nominal)
-            };
-            let before = if j > 0 { cap(j - 1) } else { f64::INFINITY };
-            let after = if j < n { cap(j) } else { f64::INFINITY };
-            fixed[j].unwrap_or(before.min(after))
-        })
-        .collect();
-    v[0] = 0.0;
-    let reach = |v: f64, i: usize| {
-        (v * v + 2.0 * grip[i].a_max * path.lanes[route.lanes[i]].length_m).sqrt()
-    };
-    for j in 1..=n {
-        v[j] = v[j].min(reach(v[j - 1], j - 1));
-    }
-    for j in (0..n).rev() {
-        v[j] = v[j].min(reach(v[j + 1], j));
-    }
-    for (j, f) in fixed.iter().enumerate() {
-        if let Some(f) = f
-            && (v[j] - f).abs() > 1e-9 * f.max(1.0)
-        {
-            return None;
-        }
-    }
-    Some(v)
 }

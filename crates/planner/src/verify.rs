@@ -84,6 +84,9 @@ pub fn verify_sharing(
             ));
         }
         let trajectory = check_transfers(p, &name, forward_only, &mut v);
+        if fixture {
+            check_process_speed(path, r, p, &trajectory, &name, &mut v);
+        }
         for (i, &lane) in p.route.lanes.iter().enumerate() {
             let m = path.lanes[lane].module;
             let start = p.waypoints[i].s_m;
@@ -245,13 +248,14 @@ fn check_route(path: &PaperPath, r: &SheetRequest, p: &SheetPlan, name: &str, v:
 }
 
 /// Each transfer against the control crate's closed-form test; returns the
-/// reconstructed lead trajectory as (t s, s m) samples of the closed loop.
+/// reconstructed lead trajectory as (t s, s m, v m/s) samples of the closed
+/// loop.
 fn check_transfers(
     p: &SheetPlan,
     name: &str,
     forward_only: bool,
     v: &mut Vec<String>,
-) -> Vec<(f64, f64)> {
+) -> Vec<(f64, f64, f64)> {
     let mut samples = Vec::new();
     for (i, t) in p.transfers.iter().enumerate() {
         let (a, b) = (p.waypoints[i], p.waypoints[i + 1]);
@@ -312,13 +316,54 @@ fn check_transfers(
                 sum.max_speed, limits.v_max
             ));
         }
-        samples.extend(run.iter().map(|s| (s.t + from.t, s.x_p.s + from.s)));
+        samples.extend(
+            run.iter()
+                .map(|s| (s.t + from.t, s.x_p.s + from.s, s.x_p.v)),
+        );
     }
     samples
 }
 
+/// While any part of the sheet is in a marking engine (the lead from the
+/// engine's entry to its exit plus a sheet length), the reconstructed lead
+/// moves at the engine's process speed: an engine images at that speed,
+/// whatever the waypoints at its ends say.
+fn check_process_speed(
+    path: &PaperPath,
+    r: &SheetRequest,
+    p: &SheetPlan,
+    trajectory: &[(f64, f64, f64)],
+    name: &str,
+    v: &mut Vec<String>,
+) {
+    // A sampled loop lands up to one sample of a_max off its reference.
+    let a_max = p.transfers.iter().map(|t| t.a_max).fold(0.0, f64::max);
+    let tol = 2.0 * a_max / VERIFY_RATE_HZ + 1e-6;
+    for (i, &lane) in p.route.lanes.iter().enumerate() {
+        let m = path.lanes[lane].module;
+        let ModuleKind::MarkingEngine {
+            process_speed_mps, ..
+        } = path.modules[m].kind
+        else {
+            continue;
+        };
+        let (s0, s1) = (p.waypoints[i].s_m, p.waypoints[i + 1].s_m + r.length_m);
+        let off = trajectory
+            .iter()
+            .filter(|x| x.1 > s0 + 1e-6 && x.1 < s1 - 1e-6)
+            .find(|x| (x.2 - process_speed_mps).abs() > tol);
+        if let Some(&(t, s, speed)) = off {
+            v.push(format!(
+                "{name}: in engine '{}' at {t:.6} s ({:.4} m along it) at {speed:.4} m/s, process speed {process_speed_mps} m/s",
+                path.modules[m].id,
+                s - s0
+            ));
+        }
+    }
+}
+
 /// First time the lead reaches `x` (extrapolated past the last sample).
-fn time_at(samples: &[(f64, f64)], x: f64) -> f64 {
+fn time_at(samples: &[(f64, f64, f64)], x: f64) -> f64 {
     let k = samples.partition_point(|s| s.1 < x);
     if k == 0 {
         return samples.first().map_or(0.0, |s| s.0);
