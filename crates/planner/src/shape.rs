@@ -16,7 +16,7 @@ mod imaging;
 
 use crate::request::LawChoice;
 use control::{Law, Limits, Transfer, Waypoint};
-use imaging::{Imaging, coast_duration, imaging, speed_profile};
+use imaging::{Imaging, coast_duration, coasts, imaging, speed_profile};
 use topology::{ModuleKind, PaperPath, Route};
 
 /// One lane crossing of the lead edge.
@@ -254,35 +254,18 @@ fn legs(
         } else {
             dwell_of(lane)
         };
+        if path.lanes[lane].transit_ns.is_none()
+            && let Some(leg) = at.engine_leg(i, lane, length_m, dwell, dt_min, after_stop)?
+        {
+            port_ns.push(port_ns[i] + leg.duration_ns);
+            legs.push(leg);
+            continue;
+        }
         let mut dt_ns = (((dt_min + dwell) * 1e9).ceil() as u64).max(1);
         if let Some(t) = path.lanes[lane].transit_ns
             && t > dt_ns
         {
             dt_ns = t;
-        } else if let Some(v) = at.imaging(path, route, i) {
-            // Part of the sheet is in an engine all along: the lead moves at
-            // the process speed, not merely passes the ports at it.
-            dt_ns = dt_ns.max(((length_m / v * 1e9).ceil() as u64).max(1));
-        } else if let Some((_, d)) = at.coast[i] {
-            // The trail leaves an engine `d` into this leg: coast until it
-            // has, then one ramp (CAIF, whatever the module's law).
-            if dwell > 0.0 || after_stop || path.lanes[lane].transit_ns.is_some() {
-                return Err(None);
-            }
-            let t = coast_duration(speeds[i], speeds[i + 1], length_m, d, &limits).ok_or(None)?;
-            let dt_ns = ((t * 1e9).ceil() as u64).max(1);
-            legs.push(Leg {
-                lane,
-                v_in: speeds[i],
-                v_out: speeds[i + 1],
-                length_m,
-                duration_ns: dt_ns,
-                limits,
-                law: Law::Caif,
-                held_dwell_ns: 0,
-            });
-            port_ns.push(port_ns[i] + dt_ns);
-            continue;
         }
         let (law, dt_ns) = if after_stop {
             // From rest: CAIF (hold still, ramp, coast), so any extra wait
@@ -351,16 +334,50 @@ struct Along<'a> {
 }
 
 impl Along<'_> {
-    /// The process speed of leg `i` if some part of the sheet is in an
-    /// engine throughout it (the same process speed at both of its ports,
-    /// and the lane has no imported transit time of its own).
-    fn imaging(&self, path: &PaperPath, route: &Route, i: usize) -> Option<f64> {
-        match (self.process[i], self.process[i + 1]) {
-            (Some(a), Some(b)) if a == b && path.lanes[route.lanes[i]].transit_ns.is_none() => {
-                Some(a)
+    /// The leg `i` of a sheet partly in an engine (see [`imaging`]), or
+    /// `None` if no engine sets its speed. Both ends at one process speed:
+    /// that speed throughout (an inverter's dwell there is the inverter's
+    /// own time). The trail leaving an engine inside it: the shortest CAIF
+    /// transfer that coasts until it has, longer by a dwell where the coast
+    /// still holds (else the dwell is the inverter's own time).
+    fn engine_leg(
+        &self,
+        i: usize,
+        lane: usize,
+        length_m: f64,
+        dwell: f64,
+        dt_min: f64,
+        after_stop: bool,
+    ) -> Result<Option<Leg>, Option<usize>> {
+        let (v0, vf, limits) = (self.speeds[i], self.speeds[i + 1], self.grip[i]);
+        let ns = |t: f64| ((t * 1e9).ceil() as u64).max(1);
+        let dwell_ns = if dwell > 0.0 { ns(dwell) } else { 0 };
+        let (duration_ns, held) = match (self.process[i], self.process[i + 1], self.coast[i]) {
+            (Some(a), Some(b), _) if a == b => (ns(length_m / a), dwell_ns),
+            (_, _, Some((_, d))) => {
+                if after_stop {
+                    return Err(None);
+                }
+                let t = coast_duration(v0, vf, length_m, d, &limits).ok_or(None)?;
+                let longer = t.max(dt_min + dwell);
+                if longer > t && coasts(v0, vf, length_m, d, longer, &limits) {
+                    (ns(longer), 0)
+                } else {
+                    (ns(t), dwell_ns)
+                }
             }
-            _ => None,
-        }
+            _ => return Ok(None),
+        };
+        Ok(Some(Leg {
+            lane,
+            v_in: v0,
+            v_out: vf,
+            length_m,
+            duration_ns,
+            limits,
+            law: Law::Caif,
+            held_dwell_ns: held,
+        }))
     }
 }
 

@@ -248,14 +248,14 @@ fn check_route(path: &PaperPath, r: &SheetRequest, p: &SheetPlan, name: &str, v:
 }
 
 /// Each transfer against the control crate's closed-form test; returns the
-/// reconstructed lead trajectory as (t s, s m, v m/s) samples of the closed
-/// loop.
+/// reconstructed lead trajectory as (t s, s m, v m/s, transfer) samples of
+/// the closed loop.
 fn check_transfers(
     p: &SheetPlan,
     name: &str,
     forward_only: bool,
     v: &mut Vec<String>,
-) -> Vec<(f64, f64, f64)> {
+) -> Vec<(f64, f64, f64, usize)> {
     let mut samples = Vec::new();
     for (i, t) in p.transfers.iter().enumerate() {
         let (a, b) = (p.waypoints[i], p.waypoints[i + 1]);
@@ -318,7 +318,7 @@ fn check_transfers(
         }
         samples.extend(
             run.iter()
-                .map(|s| (s.t + from.t, s.x_p.s + from.s, s.x_p.v)),
+                .map(|s| (s.t + from.t, s.x_p.s + from.s, s.x_p.v, i)),
         );
     }
     samples
@@ -327,18 +327,21 @@ fn check_transfers(
 /// While any part of the sheet is in a marking engine (the lead from the
 /// engine's entry to its exit plus a sheet length), the reconstructed lead
 /// moves at the engine's process speed: an engine images at that speed,
-/// whatever the waypoints at its ends say.
+/// whatever the waypoints at its ends say. Inside a transfer the loop tracks
+/// a constant speed exactly (1 mm/s); its first and last samples may be a
+/// sample of `a_max` off (the loop lands up to a sample late). Lanes with an
+/// imported transit time keep their own timing and are not checked.
 fn check_process_speed(
     path: &PaperPath,
     r: &SheetRequest,
     p: &SheetPlan,
-    trajectory: &[(f64, f64, f64)],
+    trajectory: &[(f64, f64, f64, usize)],
     name: &str,
     v: &mut Vec<String>,
 ) {
-    // A sampled loop lands up to one sample of a_max off its reference.
-    let a_max = p.transfers.iter().map(|t| t.a_max).fold(0.0, f64::max);
-    let tol = 2.0 * a_max / VERIFY_RATE_HZ + 1e-6;
+    let edge = |k: usize, j: usize| {
+        j == 0 || j + 1 == trajectory.len() || trajectory[j - 1].3 != k || trajectory[j + 1].3 != k
+    };
     for (i, &lane) in p.route.lanes.iter().enumerate() {
         let m = path.lanes[lane].module;
         let ModuleKind::MarkingEngine {
@@ -348,11 +351,16 @@ fn check_process_speed(
             continue;
         };
         let (s0, s1) = (p.waypoints[i].s_m, p.waypoints[i + 1].s_m + r.length_m);
-        let off = trajectory
-            .iter()
-            .filter(|x| x.1 > s0 + 1e-6 && x.1 < s1 - 1e-6)
-            .find(|x| (x.2 - process_speed_mps).abs() > tol);
-        if let Some(&(t, s, speed)) = off {
+        let off = trajectory.iter().enumerate().find(|&(j, x)| {
+            let timed = path.lanes[p.route.lanes[x.3]].transit_ns.is_some();
+            let tol = if edge(x.3, j) {
+                2.0 * p.transfers[x.3].a_max / VERIFY_RATE_HZ + 1e-6
+            } else {
+                1e-3
+            };
+            !timed && x.1 > s0 + 1e-6 && x.1 < s1 - 1e-6 && (x.2 - process_speed_mps).abs() > tol
+        });
+        if let Some((_, &(t, s, speed, _))) = off {
             v.push(format!(
                 "{name}: in engine '{}' at {t:.6} s ({:.4} m along it) at {speed:.4} m/s, process speed {process_speed_mps} m/s",
                 path.modules[m].id,
@@ -363,7 +371,7 @@ fn check_process_speed(
 }
 
 /// First time the lead reaches `x` (extrapolated past the last sample).
-fn time_at(samples: &[(f64, f64, f64)], x: f64) -> f64 {
+fn time_at(samples: &[(f64, f64, f64, usize)], x: f64) -> f64 {
     let k = samples.partition_point(|s| s.1 < x);
     if k == 0 {
         return samples.first().map_or(0.0, |s| s.0);

@@ -111,3 +111,88 @@ fn the_verifier_reports_a_sheet_that_speeds_through_an_engine() {
         "{findings:?}"
     );
 }
+
+/// Feeder, transport, a 280 mm engine at 0.5 m/s, then `after` (modules
+/// from port `p.e0` to port `p.after`), a transport and the output.
+fn after_engine(after: Vec<topology::ModuleSpec>) -> PaperPath {
+    use common::{Engine, build, engine, lane, module, transport};
+    let (a, v) = (10.0, 1.5);
+    let e = Engine {
+        ink: Ink::Mono,
+        speed: 0.5,
+        image_ms: 600.0,
+        len: 280.0,
+    };
+    let feeder = ModuleKind::Feeder {
+        feed_interval_ms: 0.0,
+        presents: topology::Side::Front,
+    };
+    let output = ModuleKind::Output {
+        capacity_sheets: 0,
+        facing: None,
+    };
+    let mut ms = vec![
+        module(
+            "feeder",
+            feeder,
+            vec![lane(None, Some("p.feed"), 200.0, 2, a, v)],
+        ),
+        transport("t0", "p.feed", "p.t0", 200.0, a, v),
+        engine("e0", "p.t0", "p.e0", &e, a, v),
+    ];
+    ms.extend(after);
+    ms.push(transport("t9", "p.after", "p.t9", 200.0, a, v));
+    ms.push(module(
+        "output",
+        output,
+        vec![lane(Some("p.t9"), None, 200.0, 2, a, v)],
+    ));
+    build(279.4, ms)
+}
+
+fn inverter(id: &str, from: &str, to: &str, len: f64, dwell_ms: f64) -> topology::ModuleSpec {
+    let kind = ModuleKind::Inverter { dwell_ms };
+    common::module(
+        id,
+        kind,
+        vec![common::lane(Some(from), Some(to), len, 2, 10.0, 1.5)],
+    )
+}
+
+/// Planned, and the verifier finds nothing (the process speed included).
+fn plans_cleanly(path: &PaperPath) {
+    let (reqs, plans) = plan(path, vec![(Ink::Mono, None), (Ink::Mono, None)]);
+    let findings = verify(path, &reqs, &plans, 0.02, true);
+    assert!(findings.is_empty(), "{findings:?}");
+}
+
+/// An inverter wholly inside the stretch the trail is still in the engine
+/// (both its ports at the process speed): the sheet crosses it at that
+/// speed and the dwell is the inverter's own time, not a slow-down.
+#[test]
+fn a_dwell_while_the_trail_is_in_the_engine_is_the_inverters_time() {
+    let path = after_engine(vec![inverter("inv", "p.e0", "p.after", 140.0, 300.0)]);
+    plans_cleanly(&path);
+}
+
+/// The trail leaves the engine inside an inverter with a dwell: the sheet
+/// is still planned (the CAIF leg coasts, then spends the dwell), where the
+/// first version of the fix gave up on the route.
+#[test]
+fn a_dwell_in_the_leg_where_the_trail_leaves_still_plans() {
+    let path = after_engine(vec![
+        common::transport("n1", "p.e0", "p.n1", 100.0, 10.0, 1.5),
+        inverter("inv", "p.n1", "p.after", 250.0, 100.0),
+    ]);
+    plans_cleanly(&path);
+}
+
+/// A lane with its own transit time right after the engine keeps it; the
+/// verifier does not hold it to the process speed.
+#[test]
+fn a_timed_lane_after_the_engine_keeps_its_transit_time() {
+    let mut timed = common::transport("n1", "p.e0", "p.after", 200.0, 10.0, 1.5);
+    timed.lanes[0].transit_ms = Some(700.0);
+    let path = after_engine(vec![timed]);
+    plans_cleanly(&path);
+}

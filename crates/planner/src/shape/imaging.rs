@@ -16,7 +16,7 @@
 //! A sheet that would be in two engines of different process speeds at once
 //! has no motion at all: [`imaging`] gives `None`.
 
-use control::Limits;
+use control::{Limits, Transfer, Waypoint};
 use topology::{ModuleKind, PaperPath, Route};
 
 /// The process speeds a route imposes on a sheet.
@@ -95,8 +95,18 @@ pub(super) fn coast_duration(v0: f64, vf: f64, ds: f64, d: f64, limits: &Limits)
         (v0 * t + delta <= ds * (1.0 + 1e-12)).then_some(t)
     } else {
         let ramp_m = (v0 + vf) * -dv / (2.0 * a);
-        (ds - ramp_m >= d * (1.0 - 1e-12)).then_some((ds + delta) / v0)
+        (ds - ramp_m >= d - 1e-12 * ds).then_some((ds + delta) / v0)
     }
+}
+
+/// Whether the CAIF transfer over `ds` from `v0` to `vf` in `dt` is
+/// feasible and coasts at `v0` for at least its first `d` metres.
+pub(super) fn coasts(v0: f64, vf: f64, ds: f64, d: f64, dt: f64, limits: &Limits) -> bool {
+    let Ok(tr) = Transfer::new(Waypoint::new(0.0, 0.0, v0), Waypoint::new(dt, ds, vf)) else {
+        return false;
+    };
+    let plan = tr.caif(limits);
+    plan.feasible(limits) && plan.switch.is_none_or(|(on, _)| v0 * on >= d - 1e-12 * ds)
 }
 
 /// Boundary speeds: caps from the nips, fixed process speeds, rest at the
