@@ -96,8 +96,8 @@ impl Shape {
         let n = route.lanes.len();
         let mut port_m = route.starts_m.clone();
         port_m.push(route.length_m);
-        let grip = gripping_limits(path, route, &port_m, sheet_m);
         let Imaging { fixed, coast } = imaging(path, route, &port_m, sheet_m)?;
+        let grip = gripping_limits(path, route, &port_m, sheet_m, &coast);
         let buffers = rest.map_or_else(Vec::new, |r| rest_ports(path, route, sheet_m, &fixed, r));
         // Ports where the sheet stops: its rests, and the exit of any
         // inverter whose dwell the sheet cannot spend there at speed.
@@ -476,18 +476,30 @@ fn ramp_time(v: f64, a: f64, s: f64) -> f64 {
 
 /// Limits of the nips gripping the sheet while its lead crosses each lane:
 /// the lane's own and those within one sheet length behind it.
-fn gripping_limits(path: &PaperPath, route: &Route, port_m: &[f64], sheet_m: f64) -> Vec<Limits> {
+fn gripping_limits(
+    path: &PaperPath,
+    route: &Route,
+    port_m: &[f64],
+    sheet_m: f64,
+    coast: &[Option<(f64, f64)>],
+) -> Vec<Limits> {
     let nips = route.nips(path);
+    let over = |from: f64, to: f64| {
+        let (mut a, mut v) = (f64::INFINITY, f64::INFINITY);
+        for n in nips.iter().filter(|n| n.at_m >= from && n.at_m <= to) {
+            let nip = &path.lanes[n.lane].nips[n.nip];
+            a = a.min(nip.a_max);
+            v = v.min(nip.v_max);
+        }
+        (if a.is_finite() { a } else { 1.0 }, v)
+    };
     (0..route.lanes.len())
         .map(|i| {
-            let (from, to) = (port_m[i] - sheet_m, port_m[i + 1]);
-            let (mut a, mut v) = (f64::INFINITY, f64::INFINITY);
-            for n in nips.iter().filter(|n| n.at_m >= from && n.at_m <= to) {
-                let nip = &path.lanes[n.lane].nips[n.nip];
-                a = a.min(nip.a_max);
-                v = v.min(nip.v_max);
-            }
-            let a = if a.is_finite() { a } else { 1.0 };
+            let (a, v) = over(port_m[i] - sheet_m, port_m[i + 1]);
+            // A leg that first coasts after an engine changes speed only
+            // once the trail has left it: the engine's nips, which grip the
+            // sheet during the coast, never accelerate it.
+            let a = coast[i].map_or(a, |(_, d)| over(port_m[i] + d - sheet_m, port_m[i + 1]).0);
             Limits { a_max: a, v_max: v }
         })
         .collect()

@@ -436,7 +436,9 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(64), ..ProptestConfig::default() })]
+    // About half the random fixtures cannot make every sheet (rejected):
+    // allow that many rejects for any `PROPTEST_CASES`.
+    #![proptest_config(ProptestConfig { cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(64), max_global_rejects: 1 << 20, ..ProptestConfig::default() })]
 
     #[test]
     fn a_replan_of_a_repeating_job_keeps_every_plan_valid(
