@@ -202,7 +202,9 @@ fn utilization_of_the_binding_module_matches_the_throughput() {
     let expected = ppm / 60.0 * (0.2794 + 0.020) / 1.0;
     let got = busy(&v, "output-1");
     assert!((got - expected).abs() < 0.01, "{got} vs {expected}");
-    assert_eq!(v["utilization"][0]["module"], "output-1");
+    // Every sheet crosses it: it is among the busiest (an engine may tie).
+    let top = v["utilization"][0]["busy"].as_f64().unwrap();
+    assert!(got >= top - 0.01, "output-1 {got}, busiest {top}");
     // Duplex at the inverter's bound: the inverter never rests.
     let v = plan_json(&[
         "scenarios/mixed-long.ron",

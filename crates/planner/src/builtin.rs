@@ -12,6 +12,8 @@ mod cycle;
 mod fit;
 mod replan;
 mod stream;
+#[cfg(test)]
+mod tests;
 use fit::split_segments;
 pub use stream::{plan_stream, plan_stream_timed};
 use topology::{Ink, Mark, ModuleIx, ModuleKind, PaperPath, Route, RouteRequest};
@@ -37,6 +39,10 @@ struct Candidate {
     /// a colour engine): they spend the scarcer capability, so among plans
     /// that complete at the same time the planner takes the one with fewer.
     waste: u32,
+    /// A route into or out of an engine by its other ramp
+    /// ([`BuiltinPlanner::side_variants`]): for cycles only (sheet by sheet,
+    /// the fastest route per assignment is what the budget should go to).
+    side: bool,
 }
 
 type Key = (Vec<(bool, bool)>, Option<ModuleIx>, ModuleIx, u64);
@@ -146,6 +152,16 @@ impl<'p> BuiltinPlanner<'p> {
 
     /// Candidates for a sheet kind towards `output`, built once and cached.
     fn candidates(&mut self, r: &SheetRequest, output: ModuleIx) -> Vec<Arc<Candidate>> {
+        self.candidates_with(r, output, true)
+    }
+
+    /// [`Self::candidates`], without the side variants unless `sides`.
+    fn candidates_with(
+        &mut self,
+        r: &SheetRequest,
+        output: ModuleIx,
+        sides: bool,
+    ) -> Vec<Arc<Candidate>> {
         let key_marks: Vec<(bool, bool)> = r
             .marks
             .iter()
@@ -167,7 +183,12 @@ impl<'p> BuiltinPlanner<'p> {
                     .collect();
                 self.cache.insert(key.clone(), compiled);
             }
-            out.extend(self.cache[&key].iter().cloned());
+            out.extend(
+                self.cache[&key]
+                    .iter()
+                    .filter(|c| sides || !c.side)
+                    .cloned(),
+            );
         }
         out
     }
@@ -232,57 +253,91 @@ impl<'p> BuiltinPlanner<'p> {
             };
             let rules = self.config.imported.as_deref();
             let request = crate::imported::route_request(rules, self.path, request);
-            let Some(route) = self.path.fastest_route(&request) else {
+            let Some(first) = self.path.fastest_route(&request) else {
                 continue;
             };
-            if !crate::imported::route_allowed(rules, self.path, &route) {
-                continue;
-            }
-            if seen.contains(&route.lanes) {
-                continue;
-            }
-            seen.push(route.lanes.clone());
-            let laws = |m: usize| self.config.law(m);
-            // Never resting, or resting in an inverter or before rejoining.
-            let rests = Shape::rests(self.path, &route, sheet_m);
-            for rest in std::iter::once(None).chain(rests.into_iter().map(Some)) {
-                let forward_only = self.config.forward_only;
-                let Some(shape) =
-                    Shape::with_rest(self.path, &route, sheet_m, &laws, forward_only, rest)
-                else {
+            let variants = self.side_variants(&request, &first);
+            let sided =
+                std::iter::once((first, false)).chain(variants.into_iter().map(|r| (r, true)));
+            for (route, side) in sided {
+                if !crate::imported::route_allowed(rules, self.path, &route) {
                     continue;
-                };
-                let mut holds = self.holds(&shape);
-                // Scarce resources first: a conflict there restarts the fit
-                // before the many nip holds are scanned.
-                holds.sort_by_key(|h| {
-                    !matches!(
-                        h.resource,
-                        Resource::Imaging(_)
-                            | Resource::Module(_)
-                            | Resource::DirectorLane(..)
-                            | Resource::Feed(_)
-                    )
-                });
-                let tray_ns = *shape.port_ns.last().unwrap_or(&0);
-                let waste = self.waste(marks, &combo);
-                out.push(Arc::new(Candidate {
-                    route: route.clone(),
-                    marks: marks.to_vec(),
-                    engines: combo.clone(),
-                    output,
-                    shape,
-                    holds,
-                    compiled: Vec::new(),
-                    segments: Vec::new(),
-                    bridging: Vec::new(),
-                    hold_segs: Vec::new(),
-                    tray_ns,
-                    waste,
-                }));
+                }
+                if seen.contains(&route.lanes) {
+                    continue;
+                }
+                seen.push(route.lanes.clone());
+                let laws = |m: usize| self.config.law(m);
+                // Never resting, or resting in an inverter or before rejoining.
+                let rests = Shape::rests(self.path, &route, sheet_m);
+                for rest in std::iter::once(None).chain(rests.into_iter().map(Some)) {
+                    let forward_only = self.config.forward_only;
+                    let Some(shape) =
+                        Shape::with_rest(self.path, &route, sheet_m, &laws, forward_only, rest)
+                    else {
+                        continue;
+                    };
+                    let mut holds = self.holds(&shape);
+                    // Scarce resources first: a conflict there restarts the fit
+                    // before the many nip holds are scanned.
+                    holds.sort_by_key(|h| {
+                        !matches!(
+                            h.resource,
+                            Resource::Imaging(_)
+                                | Resource::Module(_)
+                                | Resource::DirectorLane(..)
+                                | Resource::Feed(_)
+                        )
+                    });
+                    let tray_ns = *shape.port_ns.last().unwrap_or(&0);
+                    let waste = self.waste(marks, &combo);
+                    out.push(Arc::new(Candidate {
+                        route: route.clone(),
+                        marks: marks.to_vec(),
+                        engines: combo.clone(),
+                        output,
+                        shape,
+                        holds,
+                        compiled: Vec::new(),
+                        segments: Vec::new(),
+                        bridging: Vec::new(),
+                        hold_segs: Vec::new(),
+                        tray_ns,
+                        waste,
+                        side,
+                    }));
+                }
             }
         }
         out.sort_by_key(|c| c.tray_ns);
+        out
+    }
+
+    /// Other ways into and out of the engines of `route`: for each image,
+    /// the fastest route avoiding the plain nip module two lanes before the
+    /// engine (the ramp the sheet came down or up) or two lanes after it
+    /// (the ramp it leaves by). An engine's merge and split directors are
+    /// held for a whole pass at the process speed and switch only between
+    /// sheets, so entering or leaving from the other side is often what
+    /// lets two sheets share an engine.
+    fn side_variants(&self, request: &RouteRequest, route: &Route) -> Vec<Route> {
+        let mut out = Vec::new();
+        for &(k, _) in &route.marks {
+            for j in [k.checked_sub(2), Some(k + 2)].into_iter().flatten() {
+                let Some(&l) = route.lanes.get(j) else {
+                    continue;
+                };
+                let m = self.path.lanes[l].module;
+                if !matches!(self.path.modules[m].kind, ModuleKind::Nip)
+                    || request.avoid.contains(&m)
+                {
+                    continue;
+                }
+                let mut other = request.clone();
+                other.avoid.push(m);
+                out.extend(self.path.fastest_route(&other));
+            }
+        }
         out
     }
 
@@ -456,7 +511,7 @@ impl<'p> BuiltinPlanner<'p> {
         let mut cands: Vec<(u64, Arc<Candidate>)> = Vec::new();
         for o in outputs {
             let last = self.last_arrival.get(&o).copied();
-            for c in self.candidates(r, o) {
+            for c in self.candidates_with(r, o, false) {
                 let t_min = last.map_or(r.release_ns, |l| {
                     r.release_ns.max((l + 1).saturating_sub(c.tray_ns))
                 });

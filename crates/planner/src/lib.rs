@@ -21,7 +21,12 @@
 //! 1. **Candidates.** For a kind of sheet (its images, feeder, output), one
 //!    route per engine assignment (every engine able to print each image, in
 //!    order), each the fastest route honouring that assignment
-//!    (`topology::PaperPath::fastest_route`). Built once, cached.
+//!    (`topology::PaperPath::fastest_route`); for cycles also, for each
+//!    image, the fastest routes that enter or leave that engine by its other
+//!    ramp (an engine's merge and split directors are held a whole pass at
+//!    the process speed, so sheets sharing an engine often need different
+//!    sides; sheet by sheet the evaluation budget goes to the fastest
+//!    routes). Built once, cached.
 //! 2. **Shape.** On each route the sheet's timing shape is fixed: boundary
 //!    speeds from nip limits, engine process speeds and acceleration passes;
 //!    the shortest feasible duration per lane ([`shape`]). While any part of

@@ -1,0 +1,52 @@
+//! Candidates: besides the fastest route per engine assignment, routes that
+//! enter or leave an engine by its other ramp.
+
+use super::BuiltinPlanner;
+use crate::request::{PlannerConfig, SheetId, SheetRequest};
+use topology::{Ink, Mark, ModuleKind, PaperPath, Side};
+
+#[test]
+fn an_engine_is_also_entered_and_left_by_its_other_ramps() {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let ix = |id: &str| path.modules.iter().position(|m| m.id == id).expect(id);
+    let (engine, feeder, output) = (ix("engine-2"), ix("feeder-1"), ix("output-1"));
+    let r = SheetRequest {
+        id: SheetId { job: 0, page: 0 },
+        marks: vec![Mark {
+            side: Side::Front,
+            ink: Ink::Mono,
+        }],
+        feeder: Some(feeder),
+        output: Some(output),
+        release_ns: 0,
+        length_m: 0.2794,
+        job_sheets: 1,
+    };
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let mine: Vec<_> = planner
+        .candidates(&r, output)
+        .into_iter()
+        .filter(|c| c.engines == [engine])
+        .collect();
+    // The ramps into and out of the engine each route takes (the plain nip
+    // modules next to its merge and split directors).
+    let ramps = |c: &super::Candidate| {
+        let at = c.route.marks[0].0;
+        let module = |j: usize| path.lanes[c.route.lanes[j]].module;
+        (module(at - 2), module(at + 2))
+    };
+    let mut sides: Vec<_> = mine.iter().map(|c| ramps(c)).collect();
+    sides.sort_unstable();
+    sides.dedup();
+    for &(into, out_of) in &sides {
+        assert!(matches!(path.modules[into].kind, ModuleKind::Nip));
+        assert!(matches!(path.modules[out_of].kind, ModuleKind::Nip));
+    }
+    // The fastest route enters from one highway and leaves to one; others
+    // use the other ramp on at least one side.
+    assert!(sides.len() >= 2, "{sides:?}");
+    let fastest = ramps(&mine[0]);
+    assert!(sides.iter().any(|s| s.0 != fastest.0), "{sides:?}");
+    assert!(sides.iter().any(|s| s.1 != fastest.1), "{sides:?}");
+}
