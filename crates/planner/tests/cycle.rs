@@ -115,7 +115,7 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
     // Sheet by sheet the planner reaches 91 ppm on 240 such sheets; on its
-    // cycle, 120 (bound 176.6).
+    // cycle, 125 (bound 176.6).
     assert!(
         ppm >= 0.65 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
