@@ -9,7 +9,7 @@
 //! Durations: the shortest feasible one for the lane's law (or the imported
 //! `transit_ms`, when the fixture gives it), except while the sheet is in an
 //! engine: it moves at the process speed throughout, not merely at the ports
-//! ([`imaging`]: constant-speed legs, then a CAIF leg that coasts until the
+//! (`shape/imaging.rs`: constant-speed legs, then a CAIF leg that coasts until the
 //! trail has left the engine).
 
 mod imaging;
@@ -325,7 +325,7 @@ fn legs(
 
 /// What [`legs`] needs along the route: the nips' limits per lane, the
 /// speed at each port, the process speed imposed at each port and, per leg,
-/// the coast at a process speed that must open it (see [`imaging`]).
+/// the coast at a process speed that must open it (see [`mod@imaging`]).
 struct Along<'a> {
     grip: &'a [Limits],
     speeds: &'a [f64],
@@ -334,7 +334,7 @@ struct Along<'a> {
 }
 
 impl Along<'_> {
-    /// The leg `i` of a sheet partly in an engine (see [`imaging`]), or
+    /// The leg `i` of a sheet partly in an engine (see [`mod@imaging`]), or
     /// `None` if no engine sets its speed. Both ends at one process speed:
     /// that speed throughout (an inverter's dwell there is the inverter's
     /// own time). The trail leaving an engine inside it: the shortest CAIF

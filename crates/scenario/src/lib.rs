@@ -1,6 +1,6 @@
 //! # paperpath-scenario: fixture and scenario files
 //!
-//! The only crate that reads RON. [`load`] reads a fixture or a scenario,
+//! The only crate that reads RON. [`load()`] reads a fixture or a scenario,
 //! applies `--set` [`Override`]s, deserialises with `deny_unknown_fields`,
 //! validates (the fixture through `topology`, the scenario's jobs against
 //! its fixture) and reports every problem with its file, line, column and
