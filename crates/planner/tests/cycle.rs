@@ -88,7 +88,7 @@ fn a_duplex_job_runs_near_the_inverters_bound() {
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
     // The bound: one inverter pass per sheet, 0.6794 s: 88.3 ppm. The cycle
-    // runs at 77 ppm: every engine pass holds the engine's merge and split
+    // runs at 80 ppm: every engine pass holds the engine's merge and split
     // directors for a whole pass at the process speed, and a director's
     // lanes exclude each other (sheet by sheet: 57 ppm).
     assert!(
@@ -115,7 +115,7 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
     // Sheet by sheet the planner reaches 91 ppm on 240 such sheets; on its
-    // cycle, 125 (bound 176.6).
+    // cycle, 128 (bound 176.6).
     assert!(
         ppm >= 0.65 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"

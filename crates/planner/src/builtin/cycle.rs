@@ -5,10 +5,9 @@
 //! of `m` consecutive sheets and their feed offsets, such that the cycle
 //! repeated every `T` collides neither with itself nor with its own copies,
 //! and its sheets leave in page order, cycle after cycle. `T` starts at the
-//! throughput bound's period of `m` sheets and grows (1 % steps to 8 %,
-//! then 4 % steps refined by 1 % below the first success) until a greedy
-//! placement of the slots in a modulo reservation table succeeds, from any
-//! slot in page order or the slowest kinds first. The grid is anchored so
+//! throughput bound's period of `m` sheets and grows (1 % steps, to 64 %
+//! over it) until a greedy placement of the slots in a modulo reservation
+//! table succeeds, from any slot in page order or the slowest kinds first. The grid is anchored so
 //! that no sheet of the first cycle is due before its release, nor the first
 //! sheet at the tray before the sheets already planned to its output, nor
 //! any sheet of the first cycles on a resource a planned sheet still holds
@@ -152,21 +151,12 @@ impl BuiltinPlanner<'_> {
         if cands.iter().any(Vec::is_empty) {
             return None;
         }
-        // The first period that places: 1 % steps up to 8 % over the bound
-        // (placement is not monotone in the period), then 4 % steps refined
-        // by 1 % steps below the first success.
+        // The first period that places, in 1 % steps over the bound: every
+        // step, since placement is not monotone in the period (a coarser
+        // scan refined below its first success missed periods 3 % shorter).
         // Past the deadline no further placement is tried.
         let at = |k: u64| t_bound + t_bound * k / 100;
-        let place = |k: u64| self.place_cycle(&cands, at(k), deadline);
-        if let Some(c) = (0..8).find_map(place) {
-            return Some(c);
-        }
-        let (coarse, found) = (8..=STEPS)
-            .step_by(4)
-            .find_map(|k| place(k).map(|c| (k, c)))?;
-        (coarse.saturating_sub(3).max(8)..coarse)
-            .find_map(place)
-            .or(Some(found))
+        (0..=STEPS).find_map(|k| self.place_cycle(&cands, at(k), deadline))
     }
 
     /// Places the slots in a modulo table of `period`, in page order from
