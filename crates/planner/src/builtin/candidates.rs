@@ -1,0 +1,222 @@
+//! Candidates: the ways to serve a kind of sheet (route, engines, shape,
+//! holds), built once per kind and output and cached; for cycles also the
+//! routes that enter or leave an engine by its other ramp.
+
+use super::{BuiltinPlanner, Candidate, Key, split_segments};
+use crate::request::SheetRequest;
+use crate::reserve::Resource;
+use crate::shape::Shape;
+use std::sync::Arc;
+use topology::{Ink, Mark, ModuleIx, ModuleKind, Route, RouteRequest};
+
+impl BuiltinPlanner<'_> {
+    /// Candidates for a sheet kind towards `output`, built once and cached.
+    pub(super) fn candidates(&mut self, r: &SheetRequest, output: ModuleIx) -> Vec<Arc<Candidate>> {
+        self.candidates_with(r, output, true)
+    }
+
+    /// [`Self::candidates`], without the side variants unless `sides`.
+    pub(super) fn candidates_with(
+        &mut self,
+        r: &SheetRequest,
+        output: ModuleIx,
+        sides: bool,
+    ) -> Vec<Arc<Candidate>> {
+        let key_marks: Vec<(bool, bool)> = r
+            .marks
+            .iter()
+            .map(|m| (m.side == topology::Side::Back, m.ink == Ink::Colour))
+            .collect();
+        let mut out = Vec::new();
+        for feeder in self.feeders(r) {
+            let key: Key = (key_marks.clone(), feeder, output, r.length_m.to_bits());
+            if !self.cache.contains_key(&key) {
+                let built = self.build_candidates(&r.marks, feeder, output, r.length_m);
+                let compiled = built
+                    .into_iter()
+                    .map(|c| {
+                        let mut c = Arc::try_unwrap(c).unwrap_or_else(|shared| (*shared).clone());
+                        c.compiled = self.reservations.compile(&c.holds);
+                        split_segments(&mut c);
+                        Arc::new(c)
+                    })
+                    .collect();
+                self.cache.insert(key.clone(), compiled);
+            }
+            out.extend(
+                self.cache[&key]
+                    .iter()
+                    .filter(|c| sides || !c.side)
+                    .cloned(),
+            );
+        }
+        out
+    }
+
+    /// Candidates for every order of the images (a duplex sheet may be
+    /// imaged back first when its feeder presents the back).
+    fn build_candidates(
+        &self,
+        marks: &[Mark],
+        feeder: Option<ModuleIx>,
+        output: ModuleIx,
+        sheet_m: f64,
+    ) -> Vec<Arc<Candidate>> {
+        let mut out = self.build_ordered(marks, feeder, output, sheet_m);
+        if marks.len() == 2 && marks[0].side != marks[1].side {
+            let reversed = [marks[1], marks[0]];
+            for c in self.build_ordered(&reversed, feeder, output, sheet_m) {
+                // The same lanes in the other order of images is the same plan.
+                if !out
+                    .iter()
+                    .any(|o| o.route.lanes == c.route.lanes && o.shape.buffers == c.shape.buffers)
+                {
+                    out.push(c);
+                }
+            }
+            out.sort_by_key(|c| c.tray_ns);
+        }
+        out
+    }
+
+    fn build_ordered(
+        &self,
+        marks: &[Mark],
+        feeder: Option<ModuleIx>,
+        output: ModuleIx,
+        sheet_m: f64,
+    ) -> Vec<Arc<Candidate>> {
+        let engines = self
+            .path
+            .modules_where(|k| matches!(k, ModuleKind::MarkingEngine { .. }));
+        let mut combos: Vec<Vec<ModuleIx>> = vec![Vec::new()];
+        for mark in marks {
+            let able: Vec<ModuleIx> = engines
+                .iter()
+                .copied()
+                .filter(|&e| matches!(self.path.modules[e].kind, ModuleKind::MarkingEngine { ink, .. } if ink.can_print(mark.ink)))
+                .collect();
+            combos = combos
+                .iter()
+                .flat_map(|c| able.iter().map(move |&e| [c.clone(), vec![e]].concat()))
+                .collect();
+        }
+        let mut seen: Vec<Vec<usize>> = Vec::new();
+        let mut out = Vec::new();
+        for combo in combos {
+            let request = RouteRequest {
+                feeder,
+                output: Some(output),
+                marks: marks.to_vec(),
+                engines: combo.clone(),
+                avoid: self.avoid.clone(),
+            };
+            let rules = self.config.imported.as_deref();
+            let request = crate::imported::route_request(rules, self.path, request);
+            let Some(first) = self.path.fastest_route(&request) else {
+                continue;
+            };
+            let variants = self.side_variants(&request, &first);
+            let sided =
+                std::iter::once((first, false)).chain(variants.into_iter().map(|r| (r, true)));
+            for (route, side) in sided {
+                if !crate::imported::route_allowed(rules, self.path, &route) {
+                    continue;
+                }
+                if seen.contains(&route.lanes) {
+                    continue;
+                }
+                seen.push(route.lanes.clone());
+                let laws = |m: usize| self.config.law(m);
+                // Never resting, or resting in an inverter or before rejoining.
+                let rests = Shape::rests(self.path, &route, sheet_m);
+                for rest in std::iter::once(None).chain(rests.into_iter().map(Some)) {
+                    let forward_only = self.config.forward_only;
+                    let Some(shape) =
+                        Shape::with_rest(self.path, &route, sheet_m, &laws, forward_only, rest)
+                    else {
+                        continue;
+                    };
+                    let mut holds = self.holds(&shape);
+                    // Scarce resources first: a conflict there restarts the fit
+                    // before the many nip holds are scanned.
+                    holds.sort_by_key(|h| {
+                        !matches!(
+                            h.resource,
+                            Resource::Imaging(_)
+                                | Resource::Module(_)
+                                | Resource::DirectorLane(..)
+                                | Resource::Feed(_)
+                        )
+                    });
+                    let tray_ns = *shape.port_ns.last().unwrap_or(&0);
+                    let waste = self.waste(marks, &combo);
+                    out.push(Arc::new(Candidate {
+                        route: route.clone(),
+                        marks: marks.to_vec(),
+                        engines: combo.clone(),
+                        output,
+                        shape,
+                        holds,
+                        compiled: Vec::new(),
+                        segments: Vec::new(),
+                        bridging: Vec::new(),
+                        hold_segs: Vec::new(),
+                        tray_ns,
+                        waste,
+                        side,
+                    }));
+                }
+            }
+        }
+        out.sort_by_key(|c| c.tray_ns);
+        out
+    }
+
+    /// Other ways into and out of the engines of `route`: for each image,
+    /// the fastest route avoiding the plain nip module two lanes before the
+    /// engine (the ramp the sheet came down or up) or two lanes after it
+    /// (the ramp it leaves by). An engine's merge and split directors are
+    /// held for a whole pass at the process speed and switch only between
+    /// sheets, so entering or leaving from the other side is often what
+    /// lets two sheets share an engine.
+    fn side_variants(&self, request: &RouteRequest, route: &Route) -> Vec<Route> {
+        let mut out = Vec::new();
+        for &(k, _) in &route.marks {
+            for j in [k.checked_sub(2), Some(k + 2)].into_iter().flatten() {
+                let Some(&l) = route.lanes.get(j) else {
+                    continue;
+                };
+                let m = self.path.lanes[l].module;
+                if !matches!(self.path.modules[m].kind, ModuleKind::Nip)
+                    || request.avoid.contains(&m)
+                {
+                    continue;
+                }
+                let mut other = request.clone();
+                other.avoid.push(m);
+                out.extend(self.path.fastest_route(&other));
+            }
+        }
+        out
+    }
+
+    /// Mono images that `engines` would make on colour engines.
+    fn waste(&self, marks: &[Mark], engines: &[ModuleIx]) -> u32 {
+        let colour = |e: ModuleIx| {
+            matches!(
+                self.path.modules[e].kind,
+                ModuleKind::MarkingEngine {
+                    ink: Ink::Colour,
+                    ..
+                }
+            )
+        };
+        let n = marks
+            .iter()
+            .zip(engines)
+            .filter(|&(m, &e)| m.ink == Ink::Mono && colour(e))
+            .count();
+        n as u32
+    }
+}
