@@ -269,8 +269,17 @@ impl Reservations {
     /// of a resource it conflicts with. Each conflict moves `t0` just past the
     /// interval in the way, so the loop ends after finitely many moves.
     pub fn earliest(&self, holds: &[CompiledHold], t_min: u64) -> u64 {
+        self.earliest_until(holds, t_min, u64::MAX)
+            .unwrap_or(u64::MAX)
+    }
+
+    /// [`Reservations::earliest`], or `None` once it passes `t_max`.
+    pub fn earliest_until(&self, holds: &[CompiledHold], t_min: u64, t_max: u64) -> Option<u64> {
         let mut t0 = t_min;
         'retry: loop {
+            if t0 > t_max {
+                return None;
+            }
             for h in holds {
                 for &key in &h.conflicts {
                     if let Some(end) = self.lists[key as usize].conflict(t0 + h.start, t0 + h.end) {
@@ -279,7 +288,7 @@ impl Reservations {
                     }
                 }
             }
-            return t0;
+            return Some(t0);
         }
     }
 }

@@ -83,16 +83,17 @@ fn plan_checked(
 }
 
 #[test]
-fn a_duplex_job_runs_near_the_inverters_bound() {
+fn a_duplex_job_runs_at_the_inverters_bound() {
     let (plans, findings, ppm, bound) = plan_job(vec![(Ink::Mono, Some(Ink::Mono)); 96]);
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // The bound: one inverter pass per sheet, 0.6794 s: 88.3 ppm. The cycle
-    // runs at 80 ppm: every engine pass holds the engine's merge and split
-    // directors for a whole pass at the process speed, and a director's
-    // lanes exclude each other (sheet by sheet: 57 ppm).
+    // The bound: one inverter pass per sheet, 0.6794 s: 88.3 ppm. Every
+    // engine pass holds the engine's merge and split directors for a whole
+    // pass at the process speed, and a director's lanes exclude each other:
+    // the greedy placement finds a cycle at 80 ppm only (sheet by sheet: 57
+    // ppm); the depth-first search finds one at the bound.
     assert!(
-        ppm >= 0.85 * bound,
+        ppm >= 0.99 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }
@@ -115,9 +116,9 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
     // Sheet by sheet the planner reaches 91 ppm on 240 such sheets; on its
-    // cycle, 128 (bound 176.6).
+    // cycle, 132 (bound 176.6; 128 with the greedy placement alone).
     assert!(
-        ppm >= 0.65 * bound,
+        ppm >= 0.70 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }

@@ -21,6 +21,7 @@
 //! its slot's candidate no earlier than its place on the cycle's grid
 //! (still against the real reservations, so nothing is ever double-booked).
 
+mod search;
 #[cfg(test)]
 mod tests;
 
@@ -151,12 +152,69 @@ impl BuiltinPlanner<'_> {
         if cands.iter().any(Vec::is_empty) {
             return None;
         }
-        // The first period that places, in 1 % steps over the bound: every
-        // step, since placement is not monotone in the period (a coarser
-        // scan refined below its first success missed periods 3 % shorter).
-        // Past the deadline no further placement is tried.
+        // The first period that places greedily, in 1 % steps over the
+        // bound: every step, since placement is not monotone in the period
+        // (a coarser scan refined below its first success missed periods 3 %
+        // shorter). Past the deadline no further placement is tried.
         let at = |k: u64| t_bound + t_bound * k / 100;
-        (0..=STEPS).find_map(|k| self.place_cycle(&cands, at(k), deadline))
+        let greedy =
+            (0..=STEPS).find_map(|k| Some((k, self.place_cycle(&cands, at(k), deadline)?)));
+        // Then the depth-first search, downwards from just below it.
+        let top = greedy.as_ref().map_or(STEPS + 1, |(k, _)| *k);
+        let mut best = greedy.map(|(_, c)| c);
+        let mut misses = 0;
+        for k in (0..top).rev() {
+            if misses == search::MISSES || deadline.passed() {
+                break;
+            }
+            match self.search_cycle(&cands, at(k), deadline) {
+                Some(c) => {
+                    best = Some(c);
+                    misses = 0;
+                }
+                None => misses += 1,
+            }
+        }
+        best
+    }
+
+    /// Page order from each slot in turn (a cycle has no first sheet), then
+    /// the slowest kinds (duplex) first.
+    fn orders(cands: &[Vec<Arc<Candidate>>]) -> Vec<Vec<usize>> {
+        let m = cands.len();
+        let mut orders: Vec<Vec<usize>> = (0..m)
+            .map(|r| (0..m).map(|k| (r + k) % m).collect())
+            .collect();
+        let mut slow_first: Vec<usize> = (0..m).collect();
+        slow_first.sort_by_key(|&j| std::cmp::Reverse(cands[j][0].tray_ns));
+        orders.push(slow_first);
+        orders
+    }
+
+    /// The depth-first search of [`search`] at `period`, in each slot order.
+    fn search_cycle(
+        &self,
+        cands: &[Vec<Arc<Candidate>>],
+        period: u64,
+        deadline: Deadline,
+    ) -> Option<Cycle> {
+        let layout = Layout::of(cands, period);
+        let empty = self.reservations.emptied();
+        Self::orders(cands)
+            .iter()
+            .take_while(|_| !deadline.passed())
+            .find_map(|order| {
+                let mut placed = vec![None; cands.len()];
+                let mut s = search::Search {
+                    cands,
+                    layout: &layout,
+                    order,
+                    budget: search::NODES,
+                };
+                s.place(&empty, &mut placed, 0)
+                    .then(|| layout.cycle(placed))
+                    .flatten()
+            })
     }
 
     /// Places the slots in a modulo table of `period`, in page order from
@@ -167,16 +225,7 @@ impl BuiltinPlanner<'_> {
         period: u64,
         deadline: Deadline,
     ) -> Option<Cycle> {
-        // Page order from each slot in turn (a cycle has no first sheet),
-        // then the slowest kinds first.
-        let m = cands.len();
-        let mut orders: Vec<Vec<usize>> = (0..m)
-            .map(|r| (0..m).map(|k| (r + k) % m).collect())
-            .collect();
-        let mut slow_first: Vec<usize> = (0..m).collect();
-        slow_first.sort_by_key(|&j| std::cmp::Reverse(cands[j][0].tray_ns));
-        orders.push(slow_first);
-        orders
+        Self::orders(cands)
             .iter()
             .take_while(|_| !deadline.passed())
             .find_map(|order| self.place_in_order(cands, period, order))
@@ -199,7 +248,18 @@ impl BuiltinPlanner<'_> {
             let (lo, hi) = layout.window(&placed, j)?;
             let mut best: Option<(u64, u32, Vec<u64>, &Arc<Candidate>)> = None;
             for c in &cands[j] {
-                let shifts = BuiltinPlanner::fit_in(&table, c, 0, lo.saturating_sub(c.tray_ns));
+                // Past the window or the best so far it would be skipped:
+                // the fit gives up there (the same choices, found sooner).
+                let cap = hi
+                    .map(|h| h.saturating_sub(c.tray_ns + 1))
+                    .into_iter()
+                    .chain(best.as_ref().map(|b| b.0.saturating_sub(c.tray_ns)))
+                    .min()
+                    .unwrap_or(u64::MAX);
+                let t_min = lo.saturating_sub(c.tray_ns);
+                let Some(shifts) = BuiltinPlanner::fit_until(&table, c, 0, t_min, cap) else {
+                    continue;
+                };
                 let done = shifts.last().copied().unwrap_or(0) + c.tray_ns;
                 if hi.is_some_and(|h| done >= h)
                     || best.as_ref().is_some_and(|b| (b.0, b.1) <= (done, c.waste))
@@ -299,15 +359,25 @@ impl Layout {
         }
     }
 
+    /// Whether every slot is placed, in page order within the cycle and
+    /// into the next one.
+    fn in_order(&self, placed: &[Option<Placed>]) -> bool {
+        let exits: Option<Vec<u64>> = placed.iter().map(|p| p.as_ref().map(|p| p.2)).collect();
+        exits.is_some_and(|e| {
+            e.windows(2).all(|w| w[0] < w[1])
+                && e.last()
+                    .zip(e.first())
+                    .is_some_and(|(l, f)| *l < f + self.period)
+        })
+    }
+
     /// The cycle of the slots placed, if all are, in page order within the
     /// cycle and into the next one.
     fn cycle(&self, placed: Vec<Option<Placed>>) -> Option<Cycle> {
-        let placed: Vec<Placed> = placed.into_iter().collect::<Option<_>>()?;
-        let m = placed.len();
-        let in_order = placed.windows(2).all(|w| w[0].2 < w[1].2);
-        if !in_order || placed[m - 1].2 >= placed[0].2 + self.period {
+        if !self.in_order(&placed) {
             return None;
         }
+        let placed: Vec<Placed> = placed.into_iter().collect::<Option<_>>()?;
         let feed0 = placed[0].1[0] as i64;
         let slots = placed
             .into_iter()

@@ -16,12 +16,28 @@ impl BuiltinPlanner<'_> {
 
     /// [`Self::fit`] against the reservations `res`.
     pub(super) fn fit_in(res: &Reservations, c: &Candidate, release: u64, t_min: u64) -> Vec<u64> {
+        // With no limit a fit always exists (every conflict moves past an
+        // interval, and there are finitely many).
+        Self::fit_until(res, c, release, t_min, u64::MAX).unwrap_or_else(|| vec![u64::MAX])
+    }
+
+    /// [`Self::fit_in`] with the last segment's shift at most `t_max`, or
+    /// `None` (given up as soon as it would pass `t_max`).
+    pub(super) fn fit_until(
+        res: &Reservations,
+        c: &Candidate,
+        release: u64,
+        t_min: u64,
+        t_max: u64,
+    ) -> Option<Vec<u64>> {
         let n = c.segments.len();
         if n == 1 {
-            return vec![res.earliest(&c.segments[0], t_min)];
+            return res
+                .earliest_until(&c.segments[0], t_min, t_max)
+                .map(|t| vec![t]);
         }
-        Self::fit_backward(res, c, release, t_min)
-            .unwrap_or_else(|| Self::fit_forward(res, c, release, t_min))
+        Self::fit_backward(res, c, release, t_min, t_max)
+            .or_else(|| Self::fit_forward(res, c, release, t_min, t_max))
     }
 
     /// Backwards from the last segment: it as early as it fits, the ones
@@ -33,12 +49,13 @@ impl BuiltinPlanner<'_> {
         c: &Candidate,
         release: u64,
         t_min: u64,
+        t_max: u64,
     ) -> Option<Vec<u64>> {
         let n = c.segments.len();
         let mut base = t_min.max(release);
         for _ in 0..8 {
             let mut shifts = vec![0u64; n];
-            shifts[n - 1] = res.earliest(&c.segments[n - 1], base);
+            shifts[n - 1] = res.earliest_until(&c.segments[n - 1], base, t_max)?;
             let mut ok = true;
             for k in (0..n - 1).rev() {
                 match res.latest(&c.segments[k], release, shifts[k + 1]) {
@@ -71,18 +88,25 @@ impl BuiltinPlanner<'_> {
     /// Forwards: each segment at its earliest fit after the previous one; a
     /// hold spanning a wait that meets a committed interval restarts the fit
     /// after that interval. Always ends (every restart moves past an interval).
-    fn fit_forward(res: &Reservations, c: &Candidate, release: u64, t_min: u64) -> Vec<u64> {
+    fn fit_forward(
+        res: &Reservations,
+        c: &Candidate,
+        release: u64,
+        t_min: u64,
+        t_max: u64,
+    ) -> Option<Vec<u64>> {
         let n = c.segments.len();
         let mut start = release;
         'restart: loop {
-            let mut shifts = vec![res.earliest(&c.segments[0], start)];
+            // Every later shift is at least the first.
+            let mut shifts = vec![res.earliest_until(&c.segments[0], start, t_max)?];
             for k in 1..n {
                 let base = if k == n - 1 {
                     shifts[k - 1].max(t_min)
                 } else {
                     shifts[k - 1]
                 };
-                shifts.push(res.earliest(&c.segments[k], base));
+                shifts.push(res.earliest_until(&c.segments[k], base, t_max)?);
                 for (h, a, b) in c.bridging.iter().filter(|x| x.2 == k) {
                     if let Some(end) = res.conflict_split(h, shifts[*a], shifts[*b]) {
                         let (s, _) = Reservations::span(h);
@@ -91,7 +115,7 @@ impl BuiltinPlanner<'_> {
                     }
                 }
             }
-            return shifts;
+            return Some(shifts);
         }
     }
 }

@@ -45,3 +45,57 @@ fn a_cycle_started_mid_job_keeps_every_later_sheet_on_its_grid() {
         assert_eq!(plan.feed_ns, grid[0], "page {} fed off its grid", r.id.page);
     }
 }
+
+/// At the bound's period of four mono duplex sheets (one inverter pass
+/// each), the greedy placement meets the directors an earlier slot took;
+/// the depth-first search backtracks and places all four, without
+/// collisions with themselves or their copies.
+#[test]
+fn the_search_places_a_duplex_cycle_at_the_bound_where_the_greedy_cannot() {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let mark = |side, ink| Mark { side, ink };
+    let duplex = [mark(Side::Front, Ink::Mono), mark(Side::Back, Ink::Mono)];
+    let reqs = job(0, 4, 0, &duplex);
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let output = planner.allowed_outputs(&reqs[0])[0];
+    let cands: Vec<_> = reqs
+        .iter()
+        .map(|r| planner.candidates(r, output).into_iter().take(64).collect())
+        .collect();
+    let bound = crate::bound::throughput_bound(&path, &reqs, 0.02, &[]);
+    let period = (4.0 * 60e9 / bound.sheets_per_min) as u64;
+    let deadline = super::Deadline::start(None);
+    assert!(planner.place_cycle(&cands, period, deadline).is_none());
+    let cycle = planner
+        .search_cycle(&cands, period, deadline)
+        .expect("the search places the cycle at the bound");
+    assert_eq!(cycle.period, period);
+    // Independently of the modulo table: every pair of holds of the cycle's
+    // slots, each repeated every period, is apart on a shared resource.
+    let mut holds = Vec::new();
+    for (slot, (c, rel)) in cycle.slots.iter().enumerate() {
+        for (h, &(a, b)) in c.holds.iter().zip(&c.hold_segs) {
+            let (s, e) = (h.start as i64 + rel[a], h.end as i64 + rel[b]);
+            holds.push((slot, h.clone(), s, e));
+        }
+    }
+    let p = period as i64;
+    for (i, (k1, h1, s1, e1)) in holds.iter().enumerate() {
+        for (k2, h2, s2, e2) in &holds[i..] {
+            if !h1.conflicts().contains(&h2.resource) {
+                continue;
+            }
+            // A sheet's own holds are not a collision: only other sheets'.
+            for q in (-8..=8).filter(|&q| q != 0 || k1 != k2) {
+                let (a, b) = (s2 + q * p, e2 + q * p);
+                assert!(
+                    *e1 <= a || b <= *s1,
+                    "{:?} [{s1}, {e1}) meets {:?} [{a}, {b})",
+                    h1.resource,
+                    h2.resource
+                );
+            }
+        }
+    }
+}

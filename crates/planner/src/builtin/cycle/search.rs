@@ -1,0 +1,106 @@
+//! Depth-first search for a cycle, below the period the greedy placement
+//! found.
+//!
+//! The greedy placement ([`BuiltinPlanner::place_in_order`]) commits each
+//! slot to its earliest fit: the quickest candidate of one slot may take
+//! the director lanes or the inverter time that the next slots need (a mono
+//! duplex job placed greedily waits a whole inverter pass every other
+//! sheet). The search keeps the slot order and the exit windows of the
+//! greedy placement but backtracks: at each slot it tries the
+//! [`BRANCHING`] earliest-finishing candidates in turn, within a budget of
+//! [`NODES`] placements per slot order. Budgets count placements, not
+//! time, so the cycle found is the same on every machine.
+//!
+//! The periods are tried downwards from the greedy's, in its 1 % steps:
+//! while one places, the next shorter is tried; [`MISSES`] periods in a
+//! row that do not place end the search. Placement is not monotone in the
+//! period, so a miss does not prove that nothing shorter places; waiting
+//! for two misses found 3 % shorter cycles on the mixed job but took three
+//! times as long, and cost the default scenario 3 % (its cycle starts
+//! mid-job, where a shorter grid meets more of the sheets in flight).
+
+use super::{Layout, Placed};
+use crate::builtin::{BuiltinPlanner, Candidate};
+use crate::reserve::Reservations;
+use std::sync::Arc;
+
+/// Candidates tried per slot, earliest-finishing first.
+pub(super) const BRANCHING: usize = 4;
+
+/// Placements tried per slot order and period.
+pub(super) const NODES: usize = 150;
+
+/// Periods in a row that do not place before the search stops.
+pub(super) const MISSES: usize = 1;
+
+/// One slot order's search: the table so far, the slots placed, and the
+/// placements left in the budget.
+pub(super) struct Search<'a> {
+    pub cands: &'a [Vec<Arc<Candidate>>],
+    pub layout: &'a Layout,
+    pub order: &'a [usize],
+    pub budget: usize,
+}
+
+impl<'a> Search<'a> {
+    /// Places the slots of `order` from its `depth`-th on, backtracking.
+    pub fn place(
+        &mut self,
+        table: &Reservations,
+        placed: &mut [Option<Placed>],
+        depth: usize,
+    ) -> bool {
+        let Some(&j) = self.order.get(depth) else {
+            return self.layout.in_order(placed);
+        };
+        if self.budget == 0 {
+            return false;
+        }
+        self.budget -= 1;
+        let Some((lo, hi)) = self.layout.window(placed, j) else {
+            return false;
+        };
+        for (done, shifts, c) in self.options(table, j, lo, hi) {
+            let mut next = table.clone();
+            self.layout.commit(&mut next, c, &shifts);
+            placed[j] = Some((Arc::clone(c), shifts, done));
+            if self.place(&next, placed, depth + 1) {
+                return true;
+            }
+            placed[j] = None;
+        }
+        false
+    }
+
+    /// The [`BRANCHING`] earliest-finishing fits of slot `j` that leave the
+    /// tray in `[lo, hi)` and do not meet their own copies (ties: fewer
+    /// wasted images, then the candidates' own order).
+    fn options(
+        &self,
+        table: &Reservations,
+        j: usize,
+        lo: u64,
+        hi: Option<u64>,
+    ) -> Vec<(u64, Vec<u64>, &'a Arc<Candidate>)> {
+        let mut opts: Vec<(u64, u32, Vec<u64>, &'a Arc<Candidate>)> = Vec::new();
+        let cands: &'a [Vec<Arc<Candidate>>] = self.cands;
+        for c in &cands[j] {
+            // The tray strictly before `hi`: the last shift at most this.
+            let cap = hi.map_or(u64::MAX, |h| h.saturating_sub(c.tray_ns + 1));
+            let t_min = lo.saturating_sub(c.tray_ns);
+            let Some(shifts) = BuiltinPlanner::fit_until(table, c, 0, t_min, cap) else {
+                continue;
+            };
+            let done = shifts.last().copied().unwrap_or(0) + c.tray_ns;
+            if hi.is_some_and(|h| done >= h) || self.layout.meets_own_copies(c, &shifts) {
+                continue;
+            }
+            opts.push((done, c.waste, shifts, c));
+        }
+        opts.sort_by_key(|o| (o.0, o.1));
+        opts.into_iter()
+            .take(BRANCHING)
+            .map(|(done, _, shifts, c)| (done, shifts, c))
+            .collect()
+    }
+}
