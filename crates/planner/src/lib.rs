@@ -63,7 +63,14 @@
 //!    of `p`) in a modulo reservation table, each slot at its earliest fit
 //!    between its neighbours' tray times and never meeting its own copies one
 //!    period on; the period starts at the throughput bound's and grows by 1 %
-//!    steps until the placement succeeds. Each sheet of the job then takes its
+//!    steps until the placement succeeds. Then a depth-first search tries
+//!    shorter periods, downwards from that one while they place: it keeps
+//!    the slot orders and exit windows but backtracks over each slot's four
+//!    earliest-finishing candidates, within a fixed count of placements
+//!    (deterministic on every machine; a mono duplex job, which the greedy
+//!    placement cycles at 90 % of the bound, runs at the bound). No
+//!    guarantee of the shortest period: the search is cut by its budget,
+//!    and a period that does not place ends it. Each sheet of the job then takes its
 //!    slot's candidate exactly on the cycle's grid when the real
 //!    reservations allow it, else at its earliest fit after the grid. Sheet
 //!    by sheet, earliest completion over-fills what later passes of the same
