@@ -536,7 +536,14 @@ fn rest_ports(
             && free(i + 1)
     });
     match rest {
-        Rest::Inverter => inverters.map(|i| i + 1).collect(),
+        // The fit counts a hold starting at a rest's port as starting after
+        // the wait, and the verifier counts a module as held from the lead's
+        // arrival: so never at the entry of a module held as a whole (a
+        // director right after the inverter).
+        Rest::Inverter => inverters
+            .filter(|&i| matches!(kind(i + 1), ModuleKind::Nip))
+            .map(|i| i + 1)
+            .collect(),
         Rest::Rejoin => inverters
             .filter_map(|i| {
                 // The first director after the inverter; the sheet rests
