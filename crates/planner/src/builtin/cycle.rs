@@ -249,7 +249,9 @@ impl BuiltinPlanner<'_> {
             let mut best: Option<(u64, u32, Vec<u64>, &Arc<Candidate>)> = None;
             for c in &cands[j] {
                 // Past the window or the best so far it would be skipped:
-                // the fit gives up there (the same choices, found sooner).
+                // the fit gives up there (found sooner; with two or more
+                // waits it may find a fit the uncapped one missed, see
+                // `fit_until`).
                 let cap = hi
                     .map(|h| h.saturating_sub(c.tray_ns + 1))
                     .into_iter()

@@ -21,8 +21,13 @@ impl BuiltinPlanner<'_> {
         Self::fit_until(res, c, release, t_min, u64::MAX).unwrap_or_else(|| vec![u64::MAX])
     }
 
-    /// [`Self::fit_in`] with the last segment's shift at most `t_max`, or
-    /// `None` (given up as soon as it would pass `t_max`).
+    /// A fit with the last segment's shift at most `t_max`, or `None`
+    /// (given up as soon as it would pass `t_max`). With one wait or none it
+    /// is [`Self::fit_in`]'s fit whenever that one is within `t_max` (the
+    /// backward fit's bases are lower bounds of any fit's last shift). With
+    /// two or more, when the backward fit passes `t_max`, the forward one
+    /// may still find a fit within it, earlier than `fit_in`'s; every fit
+    /// returned is free of conflicts either way.
     pub(super) fn fit_until(
         res: &Reservations,
         c: &Candidate,

@@ -8,7 +8,8 @@
 //! sheet). The search keeps the slot order and the exit windows of the
 //! greedy placement but backtracks: at each slot it tries the
 //! [`BRANCHING`] earliest-finishing candidates in turn, within a budget of
-//! [`NODES`] placements per slot order. Budgets count placements, not
+//! [`NODES`] slot visits (each fits every candidate of one slot) per slot
+//! order. Budgets count visits, not
 //! time, so the cycle found is the same on every machine.
 //!
 //! The periods are tried downwards from the greedy's, in its 1 % steps:
@@ -27,14 +28,14 @@ use std::sync::Arc;
 /// Candidates tried per slot, earliest-finishing first.
 pub(super) const BRANCHING: usize = 4;
 
-/// Placements tried per slot order and period.
+/// Slot visits per slot order and period.
 pub(super) const NODES: usize = 150;
 
 /// Periods in a row that do not place before the search stops.
 pub(super) const MISSES: usize = 1;
 
-/// One slot order's search: the table so far, the slots placed, and the
-/// placements left in the budget.
+/// One slot order's search: the candidates, the layout, the order, and the
+/// slot visits left in the budget.
 pub(super) struct Search<'a> {
     pub cands: &'a [Vec<Arc<Candidate>>],
     pub layout: &'a Layout,
@@ -61,6 +62,10 @@ impl<'a> Search<'a> {
             return false;
         };
         for (done, shifts, c) in self.options(table, j, lo, hi) {
+            // Spent: only a last slot (whose check costs nothing) may follow.
+            if self.budget == 0 && depth + 1 < self.order.len() {
+                break;
+            }
             let mut next = table.clone();
             self.layout.commit(&mut next, c, &shifts);
             placed[j] = Some((Arc::clone(c), shifts, done));
