@@ -114,7 +114,9 @@ pub struct CompiledHold {
 /// Committed intervals, by resource.
 #[derive(Clone, Debug, Default)]
 pub struct Reservations {
-    index: HashMap<Resource, u32>,
+    /// Shared between a table and its scratch copies (cloned on write):
+    /// a search clones tables often, and the index only grows.
+    index: std::sync::Arc<HashMap<Resource, u32>>,
     lists: Vec<Intervals>,
 }
 
@@ -124,7 +126,7 @@ impl Reservations {
             return i;
         }
         let i = self.lists.len() as u32;
-        self.index.insert(r.clone(), i);
+        std::sync::Arc::make_mut(&mut self.index).insert(r.clone(), i);
         self.lists.push(Intervals::default());
         i
     }
@@ -201,7 +203,7 @@ impl Reservations {
     /// for holds compiled against `self`.
     pub fn emptied(&self) -> Reservations {
         Reservations {
-            index: self.index.clone(),
+            index: std::sync::Arc::clone(&self.index),
             lists: vec![Intervals::default(); self.lists.len()],
         }
     }
@@ -210,19 +212,25 @@ impl Reservations {
     /// of themselves moved `q · period` later, for some `q ≥ 1`: a stream
     /// of such sheets one `period` apart would collide with itself.
     pub fn meets_own_copies(holds: &[CompiledHold], shifts: &[(u64, u64)], period: u64) -> bool {
-        let mut by: HashMap<u32, Vec<(i128, i128)>> = HashMap::new();
-        for (h, &(a, b)) in holds.iter().zip(shifts) {
-            let iv = ((h.start + a) as i128, (h.end + b) as i128);
-            by.entry(h.id).or_default().push(iv);
-        }
+        // The intervals by resource: sorted by id, each resource a run.
+        let mut by: Vec<(u32, i128, i128)> = holds
+            .iter()
+            .zip(shifts)
+            .map(|(h, &(a, b))| (h.id, (h.start + a) as i128, (h.end + b) as i128))
+            .collect();
+        by.sort_unstable();
+        let run = |k: u32| {
+            let lo = by.partition_point(|x| x.0 < k);
+            let hi = by.partition_point(|x| x.0 <= k);
+            &by[lo..hi]
+        };
         let p = period.max(1) as i128;
         holds.iter().zip(shifts).any(|(h, &(a, b))| {
             let (sa, ea) = ((h.start + a) as i128, (h.end + b) as i128);
             h.conflicts
                 .iter()
-                .filter_map(|k| by.get(k))
-                .flatten()
-                .any(|&(sb, eb)| {
+                .flat_map(|&k| run(k))
+                .any(|&(_, sb, eb)| {
                     // Copy of b at +q p meets a iff sa − eb < q p < ea − sb.
                     let q = (sa - eb).div_euclid(p) + 1;
                     q.max(1) * p < ea - sb
