@@ -536,10 +536,10 @@ fn rest_ports(
             && free(i + 1)
     });
     match rest {
-        // The fit counts a hold starting at a rest's port as starting after
-        // the wait, and the verifier counts a module as held from the lead's
-        // arrival: so never at the entry of a module held as a whole (a
-        // director right after the inverter).
+        // Never with the lead at the entry of a module held as a whole (a
+        // director right after the inverter): it would be held, and its
+        // other lanes blocked, for the whole wait (a hold starting at a
+        // rest's port spans the wait, as the verifier counts it).
         Rest::Inverter => inverters
             .filter(|&i| matches!(kind(i + 1), ModuleKind::Nip))
             .map(|i| i + 1)

@@ -1,10 +1,12 @@
-//! Where a sheet may rest. The planner's fit counts a hold that starts at a
-//! rest's port as starting after the wait; the verifier counts a module as
-//! held from the lead's arrival at its entry. So a rest must never be at
-//! the entry of a module held as a whole (a director, an inverter): the
-//! planner would think it free while the verifier sees the resting lead
-//! at its door. A rest tried with the lead at an inverter's entry gave
-//! exactly that: two sheets in the inverter at once.
+//! Where a sheet may rest. A rest with the lead at the entry of a module
+//! held as a whole (a director, an inverter) would hold it, and block its
+//! other lanes, for the whole wait. A rest tried with the lead at an
+//! inverter's entry showed the danger: the fit then counted a hold starting
+//! at a rest's port as starting after the wait, while the verifier counts
+//! a module as held from the lead's arrival, and two sheets met in the
+//! inverter. The fit now counts such a hold through the wait
+//! (`builtin::tests::a_hold_starting_at_a_rest_spans_the_wait`), and the
+//! rests stay off such doors.
 
 mod common;
 

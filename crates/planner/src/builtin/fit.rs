@@ -125,8 +125,11 @@ impl BuiltinPlanner<'_> {
     }
 }
 
-/// Sorts a candidate's compiled holds into segments between waits: a start
-/// at a wait's nominal time belongs after it, an end at it before it.
+/// Sorts a candidate's compiled holds into segments between waits. A hold
+/// starting at a wait's nominal time spans the wait: the lead stands at
+/// that port while the sheet waits, and a module held as a whole from the
+/// lead's arrival at its entry (a director, an inverter) is held meanwhile,
+/// as the verifier counts it. A hold ending at a wait's time ends before it.
 pub(super) fn split_segments(c: &mut Candidate) {
     let waits: Vec<u64> = c
         .shape
@@ -134,7 +137,7 @@ pub(super) fn split_segments(c: &mut Candidate) {
         .iter()
         .map(|&b| c.shape.port_ns[b])
         .collect();
-    let seg_start = |t: u64| waits.iter().filter(|&&w| w <= t).count();
+    let seg_start = |t: u64| waits.iter().filter(|&&w| w < t).count();
     let seg_end = |t: u64| waits.iter().filter(|&&w| w < t).count();
     c.segments = vec![Vec::new(); waits.len() + 1];
     c.bridging.clear();

@@ -50,3 +50,51 @@ fn an_engine_is_also_entered_and_left_by_its_other_ramps() {
     assert!(sides.iter().any(|s| s.0 != fastest.0), "{sides:?}");
     assert!(sides.iter().any(|s| s.1 != fastest.1), "{sides:?}");
 }
+
+/// A hold that starts where the sheet rests (here a nip right at the
+/// inverter's exit, where the lead stops) spans the wait: the lead stands
+/// there all the while, and the verifier counts the hold from its arrival.
+#[test]
+fn a_hold_starting_at_a_rest_spans_the_wait() {
+    let mut spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let after = spec
+        .modules
+        .iter_mut()
+        .find(|m| m.id == "return-10")
+        .expect("the module after the inverter");
+    after.lanes[0].nips[0].at_mm = 0.0;
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let ix = |id: &str| path.modules.iter().position(|m| m.id == id).expect(id);
+    let output = ix("output-1");
+    let mark = |side| Mark {
+        side,
+        ink: Ink::Mono,
+    };
+    let r = SheetRequest {
+        id: SheetId { job: 0, page: 0 },
+        marks: vec![mark(Side::Front), mark(Side::Back)],
+        feeder: Some(ix("feeder-1")),
+        output: Some(output),
+        release_ns: 0,
+        length_m: 0.2794,
+        job_sheets: 1,
+    };
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let mut seen = 0;
+    for c in planner.candidates(&r, output) {
+        for &b in &c.shape.buffers {
+            let wait = c.shape.port_ns[b];
+            for (h, &(s0, s1)) in c.compiled.iter().zip(&c.hold_segs) {
+                let (start, end) = crate::reserve::Reservations::span(h);
+                if start == wait && end > wait {
+                    seen += 1;
+                    assert!(
+                        s0 < s1,
+                        "a hold from the rest's port is not held through the wait"
+                    );
+                }
+            }
+        }
+    }
+    assert!(seen > 0, "no candidate rests where a hold starts");
+}
