@@ -87,6 +87,7 @@ pub fn config(s: &LoadedScenario) -> PlannerConfig {
         deadline: (p.deadline_us > 0).then_some((now_ns as fn() -> u64, p.deadline_us * 1000)),
         imported: None,
         cycles: p.cycles,
+        cycle_search: p.cycle_search as usize,
         avoid: s
             .scenario
             .disturbances

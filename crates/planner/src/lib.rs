@@ -66,8 +66,9 @@
 //!    steps until the placement succeeds. Then a depth-first search tries
 //!    shorter periods, downwards from that one while they place: it keeps
 //!    the slot orders and exit windows but backtracks over each slot's four
-//!    earliest-finishing candidates, within a fixed count of placements
-//!    (deterministic on every machine; a mono duplex job, which the greedy
+//!    earliest-finishing candidates, within a fixed count of slot visits
+//!    (`PlannerConfig::cycle_search`, scenario `planner.cycle_search`; 0
+//!    turns it off; deterministic on every machine; a mono duplex job, which the greedy
 //!    placement cycles at 90 % of the bound, runs at the bound). No
 //!    guarantee of the shortest period: the search is cut by its budget,
 //!    and a period that does not place ends it. Each sheet of the job then takes its

@@ -57,6 +57,11 @@ pub struct PlannerConfig {
     /// Plan a job whose sheets repeat on a cycle (modulo scheduling, see the
     /// crate docs) when it has the printer to itself.
     pub cycles: bool,
+    /// Budget of the depth-first cycle search that tries periods shorter
+    /// than the greedy placement's: slot visits (each fits every candidate
+    /// of one slot) per slot order and period. 0: the greedy placement
+    /// only. Counted in work, so plans stay deterministic.
+    pub cycle_search: usize,
 }
 
 /// The law a module's transfers use.
@@ -84,6 +89,7 @@ impl Default for PlannerConfig {
             avoid: Vec::new(),
             imported: None,
             cycles: true,
+            cycle_search: 150,
         }
     }
 }

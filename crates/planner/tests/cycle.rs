@@ -30,6 +30,17 @@ fn steady_ppm(plans: &[SheetPlan]) -> f64 {
 /// Plans one job of `sheets` released 10 per second; returns the plans,
 /// the verifier's findings and the steady throughput against the bound.
 fn plan_job(sheets: Vec<(Ink, Option<Ink>)>) -> (Vec<SheetPlan>, Vec<String>, f64, f64) {
+    let cfg = PlannerConfig {
+        max_evaluations: 16,
+        ..PlannerConfig::default()
+    };
+    plan_job_with(sheets, cfg)
+}
+
+fn plan_job_with(
+    sheets: Vec<(Ink, Option<Ink>)>,
+    cfg: PlannerConfig,
+) -> (Vec<SheetPlan>, Vec<String>, f64, f64) {
     let path = parc();
     let job = Job {
         sheets,
@@ -37,10 +48,6 @@ fn plan_job(sheets: Vec<(Ink, Option<Ink>)>) -> (Vec<SheetPlan>, Vec<String>, f6
         spacing_ms: 100.0,
     };
     let reqs = requests(&[job], 0.2794);
-    let cfg = PlannerConfig {
-        max_evaluations: 16,
-        ..PlannerConfig::default()
-    };
     let mut planner = BuiltinPlanner::new(&path, cfg.clone());
     let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
         .into_iter()
@@ -95,6 +102,25 @@ fn a_duplex_job_runs_at_the_inverters_bound() {
     assert!(
         ppm >= 0.99 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
+    );
+}
+
+/// With the search off, the duplex job keeps the greedy placement's cycle,
+/// a whole inverter pass lost every other sheet (about 90 % of the bound;
+/// with the search: the bound, see above).
+#[test]
+fn the_cycle_search_can_be_turned_off() {
+    let cfg = PlannerConfig {
+        max_evaluations: 16,
+        cycle_search: 0,
+        ..PlannerConfig::default()
+    };
+    let (plans, findings, ppm, bound) = plan_job_with(vec![(Ink::Mono, Some(Ink::Mono)); 96], cfg);
+    assert!(findings.is_empty(), "{findings:?}");
+    assert!(in_page_order(&plans));
+    assert!(
+        ppm < 0.95 * bound,
+        "{ppm:.1} ppm against a bound of {bound:.1}: the search ran"
     );
 }
 

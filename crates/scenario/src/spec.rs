@@ -242,6 +242,11 @@ pub struct PlannerSection {
     /// arrives (modulo scheduling), when no other job's sheets are released
     /// meanwhile; else sheet by sheet. Default: true.
     pub cycles: bool,
+    /// Effort of the search for a shorter cycle than the greedy placement
+    /// finds: slot visits per slot order and period (0: greedy only). More
+    /// finds shorter cycles on some jobs, at the cost of the job's first
+    /// sheet's planning time. Default: 150.
+    pub cycle_search: u32,
 }
 
 impl Default for PlannerSection {
@@ -252,6 +257,7 @@ impl Default for PlannerSection {
             forward_only: true,
             min_gap_mm: 20.0,
             cycles: true,
+            cycle_search: 150,
         }
     }
 }

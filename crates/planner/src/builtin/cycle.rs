@@ -165,7 +165,7 @@ impl BuiltinPlanner<'_> {
         let mut best = greedy.map(|(_, c)| c);
         let mut misses = 0;
         for k in (0..top).rev() {
-            if misses == search::MISSES || deadline.passed() {
+            if misses == search::MISSES || deadline.passed() || self.config.cycle_search == 0 {
                 break;
             }
             match self.search_cycle(&cands, at(k), deadline) {
@@ -210,7 +210,7 @@ impl BuiltinPlanner<'_> {
                     cands,
                     layout: &layout,
                     order,
-                    budget: search::NODES,
+                    budget: self.config.cycle_search,
                 };
                 s.place(&empty, &mut placed, 0)
                     .then(|| layout.cycle(placed))

@@ -8,8 +8,8 @@
 //! sheet). The search keeps the slot order and the exit windows of the
 //! greedy placement but backtracks: at each slot it tries the
 //! [`BRANCHING`] earliest-finishing candidates in turn, within a budget of
-//! [`NODES`] slot visits (each fits every candidate of one slot) per slot
-//! order. Budgets count visits, not
+//! slot visits (each fits every candidate of one slot) per slot order
+//! (`PlannerConfig::cycle_search`, 150 by default; 0 turns the search off). Budgets count visits, not
 //! time, so the cycle found is the same on every machine.
 //!
 //! The periods are tried downwards from the greedy's, in its 1 % steps:
@@ -27,9 +27,6 @@ use std::sync::Arc;
 
 /// Candidates tried per slot, earliest-finishing first.
 pub(super) const BRANCHING: usize = 4;
-
-/// Slot visits per slot order and period.
-pub(super) const NODES: usize = 150;
 
 /// Periods in a row that do not place before the search stops.
 pub(super) const MISSES: usize = 1;
