@@ -371,9 +371,12 @@ impl<'p> BuiltinPlanner<'p> {
                 best = Some((done, c.waste, shifts, k));
             }
         }
-        // ok: the first candidate is always evaluated (the budget is ≥ 1 and
-        // the deadline only stops after one evaluation), so `best` is set.
-        let (_, _, shifts, k) = best.expect("at least one candidate evaluated");
+        // The first candidate is always evaluated (the budget is ≥ 1 and the
+        // deadline only stops after one evaluation); should that ever change,
+        // the sheet is reported unplanned rather than a panic.
+        let Some((_, _, shifts, k)) = best else {
+            return Err(self.no_route(r, "no candidate was evaluated"));
+        };
         Ok(Choice {
             candidate: Arc::clone(&cands[k].2),
             shifts,

@@ -105,9 +105,20 @@ pub fn plan_stream_timed(
         run(w, planner, &mut results);
     }
     (
+        // Each index is run once above; a request somehow never run is
+        // reported unplanned, not a panic.
         results
             .into_iter()
-            .map(|r| r.expect("every request planned")) // ok: each index is run once above
+            .zip(requests)
+            .map(|(r, q)| {
+                r.unwrap_or_else(|| {
+                    Err(PlanError::NoRoute {
+                        job: q.id.job,
+                        page: q.id.page,
+                        why: "never planned".into(),
+                    })
+                })
+            })
             .collect(),
         times,
     )
