@@ -249,25 +249,13 @@ impl BuiltinPlanner<'_> {
             let (lo, hi) = layout.window(&placed, j)?;
             let mut best: Option<(u64, u32, Vec<u64>, &Arc<Candidate>)> = None;
             for c in &cands[j] {
-                // Past the window or the best so far it would be skipped:
-                // the fit gives up there (found sooner; with two or more
-                // waits it may find a fit the uncapped one missed, see
-                // `fit_until`).
-                let cap = hi
-                    .map(|h| h.saturating_sub(c.tray_ns + 1))
-                    .into_iter()
-                    .chain(best.as_ref().map(|b| b.0.saturating_sub(c.tray_ns)))
-                    .min()
-                    .unwrap_or(u64::MAX);
-                let t_min = lo.saturating_sub(c.tray_ns);
-                let Some(shifts) = BuiltinPlanner::fit_until(&table, c, 0, t_min, cap) else {
+                // Finishing after the best so far it would be skipped: the
+                // fit gives up there.
+                let tray_max = best.as_ref().map_or(u64::MAX, |b| b.0);
+                let Some((done, shifts)) = layout.fit(&table, c, (lo, hi), tray_max) else {
                     continue;
                 };
-                let done = shifts.last().copied().unwrap_or(0) + c.tray_ns;
-                if hi.is_some_and(|h| done >= h)
-                    || best.as_ref().is_some_and(|b| (b.0, b.1) <= (done, c.waste))
-                    || layout.meets_own_copies(c, &shifts)
-                {
+                if best.as_ref().is_some_and(|b| (b.0, b.1) <= (done, c.waste)) {
                     continue;
                 }
                 best = Some((done, c.waste, shifts, c));
@@ -360,6 +348,29 @@ impl Layout {
                 table.commit_split(h, sa as u64, sb as u64);
             }
         }
+    }
+
+    /// The fit of `c` that leaves the tray in the window `[lo, hi)` and no
+    /// later than `tray_max`, not meeting its own copies: (tray time,
+    /// segment shifts), or `None`. The fit gives up past the window (with
+    /// two or more waits it may then find one the uncapped fit missed, see
+    /// `fit_until`).
+    fn fit(
+        &self,
+        table: &Reservations,
+        c: &Candidate,
+        (lo, hi): (u64, Option<u64>),
+        tray_max: u64,
+    ) -> Option<(u64, Vec<u64>)> {
+        // The tray strictly before `hi`: the last shift at most this.
+        let cap = hi
+            .map_or(u64::MAX, |h| h.saturating_sub(c.tray_ns + 1))
+            .min(tray_max.saturating_sub(c.tray_ns));
+        let t_min = lo.saturating_sub(c.tray_ns);
+        let shifts = BuiltinPlanner::fit_until(table, c, 0, t_min, cap)?;
+        let done = shifts.last().copied().unwrap_or(0) + c.tray_ns;
+        let inside = hi.is_none_or(|h| done < h) && done <= tray_max;
+        (inside && !self.meets_own_copies(c, &shifts)).then_some((done, shifts))
     }
 
     /// Whether every slot is placed, in page order within the cycle and

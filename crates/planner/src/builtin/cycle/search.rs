@@ -1,8 +1,9 @@
 //! Depth-first search for a cycle, below the period the greedy placement
 //! found.
 //!
-//! The greedy placement ([`BuiltinPlanner::place_in_order`]) commits each
-//! slot to its earliest fit: the quickest candidate of one slot may take
+//! The greedy placement
+//! ([`place_in_order`](crate::builtin::BuiltinPlanner::place_in_order))
+//! commits each slot to its earliest fit: the quickest candidate of one slot may take
 //! the director lanes or the inverter time that the next slots need (a mono
 //! duplex job placed greedily waits a whole inverter pass every other
 //! sheet). The search keeps the slot order and the exit windows of the
@@ -21,7 +22,7 @@
 //! mid-job, where a shorter grid meets more of the sheets in flight).
 
 use super::{Layout, Placed};
-use crate::builtin::{BuiltinPlanner, Candidate};
+use crate::builtin::Candidate;
 use crate::reserve::Reservations;
 use std::sync::Arc;
 
@@ -87,17 +88,9 @@ impl<'a> Search<'a> {
         let mut opts: Vec<(u64, u32, Vec<u64>, &'a Arc<Candidate>)> = Vec::new();
         let cands: &'a [Vec<Arc<Candidate>>] = self.cands;
         for c in &cands[j] {
-            // The tray strictly before `hi`: the last shift at most this.
-            let cap = hi.map_or(u64::MAX, |h| h.saturating_sub(c.tray_ns + 1));
-            let t_min = lo.saturating_sub(c.tray_ns);
-            let Some(shifts) = BuiltinPlanner::fit_until(table, c, 0, t_min, cap) else {
-                continue;
-            };
-            let done = shifts.last().copied().unwrap_or(0) + c.tray_ns;
-            if hi.is_some_and(|h| done >= h) || self.layout.meets_own_copies(c, &shifts) {
-                continue;
+            if let Some((done, shifts)) = self.layout.fit(table, c, (lo, hi), u64::MAX) {
+                opts.push((done, c.waste, shifts, c));
             }
-            opts.push((done, c.waste, shifts, c));
         }
         opts.sort_by_key(|o| (o.0, o.1));
         opts.into_iter()
