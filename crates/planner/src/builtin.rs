@@ -17,7 +17,7 @@ mod stream;
 mod tests;
 use fit::split_segments;
 pub use stream::{plan_stream, plan_stream_timed};
-use topology::{Mark, ModuleIx, ModuleKind, PaperPath, Route};
+use topology::{Junction, Mark, ModuleIx, ModuleKind, PaperPath, Route};
 
 /// One way to serve a kind of sheet: route, engines, shape and holds.
 #[derive(Clone, Debug)]
@@ -153,8 +153,10 @@ impl<'p> BuiltinPlanner<'p> {
 
     /// What a sheet holds, relative to its feed time: every nip from the
     /// lead reaching it until the trail passes it plus the gap; a director's
-    /// lane from lead in to trail out plus the switch time (against its other
-    /// lanes); an inverter whole; an engine's imaging for its image time; the
+    /// gate (against its other lanes) while the sheet passes the lanes'
+    /// junction ([`Junction`]: the entry of a split, the exit of a merge)
+    /// plus the gap, or from lead in to trail out of a cross director, then
+    /// the switch time; an inverter whole; an engine's imaging for its image time; the
     /// feeder for its feed interval; spaced or shared lanes (imports). On an
     /// imported machine its domain's exact holds replace nips and directors.
     fn holds(&self, shape: &Shape) -> Vec<Hold> {
@@ -191,11 +193,21 @@ impl<'p> BuiltinPlanner<'p> {
                         .filter(|&j| j != lane.index)
                         .map(|j| Resource::DirectorLane(m, j))
                         .collect();
-                    let end = leave + topology::ms_to_ns(switch_time_ms);
+                    // The gate guards the lanes' junction: held while the
+                    // sheet passes it, plus the gap, then the switch.
+                    let passing = |at: f64| {
+                        let tail = shape.time_at(at + shape.sheet_m) + nip_gap;
+                        (shape.time_at(at), tail)
+                    };
+                    let (start, end) = match self.path.junction(leg.lane) {
+                        Junction::Entry => passing(shape.port_m[i]),
+                        Junction::Exit => passing(shape.port_m[i + 1]),
+                        Junction::Within => (enter, leave),
+                    };
                     holds.push(Hold {
                         resource: Resource::DirectorLane(m, lane.index),
-                        start: enter,
-                        end,
+                        start,
+                        end: end + topology::ms_to_ns(switch_time_ms),
                         excludes: others,
                     });
                 }

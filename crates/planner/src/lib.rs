@@ -23,10 +23,10 @@
 //!    order), each the fastest route honouring that assignment
 //!    (`topology::PaperPath::fastest_route`); for cycles also, for each
 //!    image, the fastest routes that enter or leave that engine by its other
-//!    ramp (an engine's merge and split directors are held a whole pass at
-//!    the process speed, so sheets sharing an engine often need different
-//!    sides; sheet by sheet the evaluation budget goes to the fastest
-//!    routes). Built once, cached.
+//!    ramp (an engine's merge and split directors are held while a sheet
+//!    passes their junction at the process speed, so sheets sharing an
+//!    engine often need different sides; sheet by sheet the evaluation
+//!    budget goes to the fastest routes). Built once, cached.
 //! 2. **Shape.** On each route the sheet's timing shape is fixed: boundary
 //!    speeds from nip limits, engine process speeds and acceleration passes;
 //!    the shortest feasible duration per lane ([`shape`]). While any part of
@@ -34,8 +34,11 @@
 //!    (constant-speed legs, then a CAIF leg that coasts until the trail has
 //!    left the engine). From it, the
 //!    intervals (relative to the feed time) in which the sheet holds each
-//!    module (lead in → trail out, plus the minimum gap and a director's
-//!    switch time), each engine's imaging (image time), feeders and shared
+//!    nip and inverter (lead in → trail out, plus the minimum gap), each
+//!    director's gate (while the sheet passes the junction of its lanes,
+//!    `topology::Junction`: a split's entry, a merge's exit, a cross
+//!    director's whole lane; plus the gap and the switch time, against the
+//!    other lanes), each engine's imaging (image time), feeders and shared
 //!    or spaced lanes (imported resource holds) ([`reserve`]). With
 //!    [`ImportedRules`] (a machine imported from PDDL) a lane holds the
 //!    domain's exact resource intervals instead, and routes pass no

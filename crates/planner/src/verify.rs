@@ -10,7 +10,7 @@ use crate::plan::SheetPlan;
 use crate::request::SheetRequest;
 use control::{ClosedLoop, Controller, DiscreteToc, Law, Limits, Transfer, Waypoint};
 use std::collections::HashMap;
-use topology::{ModuleKind, PaperPath, PortKind};
+use topology::{Junction, ModuleKind, PaperPath, PortKind};
 
 /// What the verifier tracks occupancy of.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -26,7 +26,8 @@ const VERIFY_RATE_HZ: f64 = 2000.0;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Sharing {
     /// The fixture's: a nip grips one sheet at a time (plus the gap), a
-    /// director switches only between sheets.
+    /// director's gate switches only between sheets passing its lanes'
+    /// junction (plus the gap and its switch time).
     Fixture,
     /// An imported machine's domain (its exact resource holds, checked by
     /// the domain's own validator, VAL): nips and directors are not checked.
@@ -111,12 +112,27 @@ pub fn verify_sharing(
                     .entry(Held::Module(m))
                     .or_default()
                     .push((enter, leave, name.clone())),
-                ModuleKind::Director { .. } if fixture => directors.entry(m).or_default().push((
-                    enter,
-                    leave,
-                    path.lanes[lane].index,
-                    name.clone(),
-                )),
+                ModuleKind::Director { switch_time_ms, .. } if fixture => {
+                    // The gate, at the lanes' junction: busy while the
+                    // sheet passes it (plus the gap), then switching.
+                    let passing = |s: f64| {
+                        (
+                            time_at(&trajectory, s),
+                            time_at(&trajectory, s + r.length_m) + gap,
+                        )
+                    };
+                    let (a, b) = match path.junction(lane) {
+                        Junction::Entry => passing(start),
+                        Junction::Exit => passing(p.waypoints[i + 1].s_m),
+                        Junction::Within => (enter, leave),
+                    };
+                    directors.entry(m).or_default().push((
+                        a,
+                        b + switch_time_ms * 1e-3,
+                        path.lanes[lane].index,
+                        name.clone(),
+                    ))
+                }
                 _ => {}
             }
         }

@@ -19,7 +19,8 @@ mod validate;
 
 pub use error::{TopologyError, ValidationErrors};
 pub use model::{
-    Lane, LaneIx, Module, ModuleIx, Nip, PaperPath, Port, PortIx, PortKind, Sensor, ms_to_ns,
+    Junction, Lane, LaneIx, Module, ModuleIx, Nip, PaperPath, Port, PortIx, PortKind, Sensor,
+    ms_to_ns,
 };
 pub use route::{Mark, NipOnRoute, Route, RouteRequest};
 pub use spec::*;

@@ -184,6 +184,43 @@ impl PaperPath {
     }
 }
 
+/// The point of a director's lane that its gate guards: where the lane
+/// meets the module's other lanes. Lanes are separate tracks between their
+/// ports (each has its own nips), so they meet only at a port they share.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Junction {
+    /// Every other lane leaves from this lane's entry port (a split): the
+    /// gate is at the entry.
+    Entry,
+    /// Every other lane ends at this lane's exit port (a merge): the gate
+    /// is at the exit.
+    Exit,
+    /// Anything else (lanes that cross inside a cross director, or meet at
+    /// both ends): the whole lane is guarded.
+    Within,
+}
+
+impl PaperPath {
+    /// The junction of `lane` with the other lanes of its module.
+    pub fn junction(&self, lane: LaneIx) -> Junction {
+        let l = &self.lanes[lane];
+        let others = || {
+            self.modules[l.module]
+                .lanes
+                .iter()
+                .filter(move |&&o| o != lane)
+                .map(|&o| &self.lanes[o])
+        };
+        let entry = others().all(|o| o.from == l.from);
+        let exit = others().all(|o| o.to == l.to);
+        match (entry, exit) {
+            (true, false) => Junction::Entry,
+            (false, true) => Junction::Exit,
+            _ => Junction::Within,
+        }
+    }
+}
+
 /// Nanoseconds in a duration given in milliseconds (negative → 0).
 pub fn ms_to_ns(ms: f64) -> u64 {
     (ms * 1e6).round().max(0.0) as u64

@@ -89,7 +89,8 @@ pub enum ModuleKind {
     /// Straight or curved transport (highway segments, connectors).
     Nip,
     /// Switches sheets between lanes: off-ramp (split), on-ramp (merge),
-    /// cross-connection. It switches only between sheets.
+    /// cross-connection. Its gate switches only between sheets, and guards
+    /// the port where its lanes meet ([`crate::Junction`]).
     Director {
         /// Which way it joins lanes.
         role: DirectorRole,

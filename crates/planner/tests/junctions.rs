@@ -1,0 +1,91 @@
+//! A director's gate guards its lanes' junction (the join's exit here):
+//! two sheets may be inside the join at once on different lanes, but not
+//! pass its junction within a sheet's passage, the gap and the switch time
+//! of each other. Each sheet is planned alone, on one branch, and the
+//! second one's release sets when it reaches the junction.
+
+mod common;
+
+use common::{Engine, Job, branches, requests};
+use planner::verify::verify;
+use planner::{BuiltinPlanner, Planner, PlannerConfig, SheetId, SheetPlan, SheetRequest};
+use topology::{Ink, Junction, PaperPath};
+
+/// `r` planned alone on the branch that avoids `avoid`.
+fn alone(path: &PaperPath, r: &SheetRequest, avoid: &str) -> SheetPlan {
+    let cfg = PlannerConfig {
+        avoid: vec![path.module(avoid).expect("module")],
+        ..PlannerConfig::default()
+    };
+    BuiltinPlanner::new(path, cfg).plan(r).expect("planned")
+}
+
+/// When the lead reaches the join's exit, and the speed there (s, m/s).
+fn at_junction(path: &PaperPath, p: &SheetPlan) -> (f64, f64) {
+    let join = path.module("join").expect("join");
+    let i = p
+        .route
+        .lanes
+        .iter()
+        .position(|&l| path.lanes[l].module == join)
+        .expect("through the join");
+    assert_eq!(path.junction(p.route.lanes[i]), Junction::Exit);
+    let w = &p.waypoints[i + 1];
+    (w.t_ns as f64 * 1e-9, w.v)
+}
+
+/// When the lead enters the join, s.
+fn entry_time(path: &PaperPath, p: &SheetPlan) -> f64 {
+    let join = path.module("join").expect("join");
+    let i = p
+        .route
+        .lanes
+        .iter()
+        .position(|&l| path.lanes[l].module == join)
+        .expect("through the join");
+    p.waypoints[i].t_ns as f64 * 1e-9
+}
+
+#[test]
+fn sheets_share_a_merge_but_not_its_junction() {
+    let e = Engine {
+        ink: Ink::Mono,
+        speed: 1.5,
+        image_ms: 1.0,
+        len: 300.0,
+    };
+    let path = branches(300.0, 300.0, &e, 200.0);
+    let job = Job {
+        sheets: vec![(Ink::Mono, None)],
+        start_ms: 0.0,
+        spacing_ms: 0.0,
+    };
+    let mut r = requests(&[job.clone(), job], 0.2);
+    let first = alone(&path, &r[0], "b1");
+    let probe = alone(&path, &r[1], "a1");
+    let (t1, v1) = at_junction(&path, &first);
+    let (t2, _) = at_junction(&path, &probe);
+    // The first sheet's tail passes the junction at t1 + 0.2/v1; with the
+    // gap (20 mm) and the switch time (5 ms), the second lead may follow
+    // 10 ms after that, while the first sheet is still in the module.
+    let clear = t1 + (0.2 + 0.02) / v1 + 0.005 + 0.010;
+    let overlap = t1 + 0.1 / v1;
+    let mut verdict = |at: f64| {
+        r[1].release_ns = ((at - t2).max(0.0) * 1e9) as u64 + probe.feed_ns;
+        let second = alone(&path, &r[1], "a1");
+        assert_eq!(second.feed_ns, r[1].release_ns, "fed at its release");
+        let mut second = second;
+        second.id = SheetId { job: 1, page: 0 };
+        let entry = entry_time(&path, &second);
+        (
+            verify(&path, &r, &[first.clone(), second], 0.02, false),
+            entry,
+        )
+    };
+    let (apart, entry) = verdict(clear);
+    assert!(apart.is_empty(), "{apart:?}");
+    // Both inside the join at once, on different lanes.
+    assert!(entry < t1 + 0.2 / v1, "{entry} ≥ {}", t1 + 0.2 / v1);
+    let (met, _) = verdict(overlap);
+    assert!(met.iter().any(|v| v.contains("director 'join'")), "{met:?}");
+}
