@@ -109,7 +109,11 @@
 //! engines (colour capacity is the scarcer). This keeps planning fast and
 //! the plans simple, at a cost in throughput on congested paths: on the
 //! PARC fixture a rigid pass through a shared director or engine resonates
-//! with the sheets planned after it (see the issue notes for figures).
+//! with the sheets planned after it. On a cycle of a job mixing simplex and
+//! duplex sheets, what the search cannot phase is the headway of sheets on
+//! shared highway lanes: with the nips' holds left out (an experiment, not
+//! a physical model) the search finds a cycle at the bound (see
+//! the issue notes for figures).
 
 pub mod bound;
 mod builtin;
