@@ -89,3 +89,59 @@ fn sheets_share_a_merge_but_not_its_junction() {
     let (met, _) = verdict(overlap);
     assert!(met.iter().any(|v| v.contains("director 'join'")), "{met:?}");
 }
+
+/// On the PARC fixture the planner uses that freedom: simplex sheets from
+/// the four engines merge onto highway 1 with two of them inside one
+/// on-ramp at once, on its two lanes (each holding the gate only while it
+/// passes the ramp's exit); the plans still verify.
+#[test]
+fn parc_sheets_share_on_ramps_on_different_lanes() {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let job = Job {
+        sheets: vec![(Ink::Mono, None); 48],
+        start_ms: 0.0,
+        spacing_ms: 100.0,
+    };
+    let reqs = requests(&[job], 0.2794);
+    let cfg = PlannerConfig::default();
+    let mut planner = BuiltinPlanner::new(&path, cfg.clone());
+    let plans: Vec<SheetPlan> = planner::plan_stream(&mut planner, &reqs)
+        .into_iter()
+        .map(|p| p.expect("planned"))
+        .collect();
+    let v = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
+    assert!(v.is_empty(), "{v:?}");
+    // (module, lane, lead in, trail out) of every director lane crossed,
+    // measured on the closed loop.
+    let lane_of = |id: SheetId, m: usize| {
+        let p = plans.iter().find(|p| p.id == id).expect("plan");
+        p.route
+            .lanes
+            .iter()
+            .map(|&l| &path.lanes[l])
+            .find(|l| l.module == m)
+            .map(|l| l.index)
+    };
+    let stays: Vec<(usize, usize, f64, f64)> = planner::verify::stays(&path, &reqs, &plans, false)
+        .into_iter()
+        .filter(|s| {
+            matches!(
+                path.modules[s.module].kind,
+                topology::ModuleKind::Director { .. }
+            )
+        })
+        .filter_map(|s| Some((s.module, lane_of(s.sheet, s.module)?, s.enter_s, s.leave_s)))
+        .collect();
+    // Inside at once by more than the closed loop's sample (0.5 ms).
+    let tol = 1e-3;
+    let shared = stays.iter().enumerate().any(|(i, a)| {
+        stays[i + 1..]
+            .iter()
+            .any(|b| a.0 == b.0 && a.1 != b.1 && a.2 < b.3 - tol && b.2 < a.3 - tol)
+    });
+    assert!(
+        shared,
+        "no two sheets inside one director on different lanes"
+    );
+}
