@@ -110,10 +110,13 @@
 //! the plans simple, at a cost in throughput on congested paths: on the
 //! PARC fixture a rigid pass through a shared director or engine resonates
 //! with the sheets planned after it. On a cycle of a job mixing simplex and
-//! duplex sheets, what the search cannot phase is the headway of sheets on
-//! shared highway lanes: with the nips' holds left out (an experiment, not
-//! a physical model) the search finds a cycle at the bound (see
-//! the issue notes for figures).
+//! duplex sheets, what binds is the return path after the inverter: there a
+//! duplex sheet's pass is tied to its place in the output order, and one
+//! resting sheet blocks the next. With the holds of the nips on its last
+//! five modules left out (an experiment that lets sheets wait there on top
+//! of each other, not a physical model) the search finds a cycle at the
+//! bound; leaving out those of any other group of modules gains nothing
+//! (see the issue notes for figures).
 
 pub mod bound;
 mod builtin;
