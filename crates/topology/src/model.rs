@@ -195,8 +195,8 @@ pub enum Junction {
     /// Every other lane ends at this lane's exit port (a merge): the gate
     /// is at the exit.
     Exit,
-    /// Anything else (lanes that cross inside a cross director, or meet at
-    /// both ends): the whole lane is guarded.
+    /// Anything else (lanes that cross inside a cross director, or two
+    /// lanes between the same ports): the whole lane is guarded.
     Within,
 }
 
@@ -211,8 +211,9 @@ impl PaperPath {
                 .filter(move |&&o| o != lane)
                 .map(|&o| &self.lanes[o])
         };
-        let entry = others().all(|o| o.from == l.from);
-        let exit = others().all(|o| o.to == l.to);
+        // Meeting every other lane at one port, and none at the other.
+        let entry = others().all(|o| o.from == l.from && o.to != l.to);
+        let exit = others().all(|o| o.to == l.to && o.from != l.from);
         match (entry, exit) {
             (true, false) => Junction::Entry,
             (false, true) => Junction::Exit,

@@ -363,3 +363,35 @@ proptest! {
         prop_assert_eq!(gap_error, max_gap > 279.4, "max gap {} result {:?}", max_gap, result.err());
     }
 }
+
+/// A split's lanes meet at its entry, a merge's at its exit; two lanes
+/// between the same ports are guarded along their whole length (a third
+/// lane still meets them at the entry only).
+#[test]
+fn junctions_of_splits_merges_and_parallel_lanes() {
+    let path = PaperPath::build(&duplex_fixture()).expect("valid");
+    let lanes_of = |id: &str| path.modules[path.module(id).expect("module")].lanes.clone();
+    for l in lanes_of("split") {
+        assert_eq!(path.junction(l), Junction::Entry);
+    }
+    for l in lanes_of("merge") {
+        assert_eq!(path.junction(l), Junction::Exit);
+    }
+    let mut spec = duplex_fixture();
+    let split = spec
+        .modules
+        .iter_mut()
+        .find(|m| m.id == "split")
+        .expect("split");
+    let twin = split.lanes[0].clone();
+    split.lanes.push(twin);
+    let path = PaperPath::build(&spec).expect("valid with a twin lane");
+    let split = path.module("split").expect("split");
+    let kinds: Vec<Junction> = path.modules[split]
+        .lanes
+        .iter()
+        .map(|&l| path.junction(l))
+        .collect();
+    // Lanes 0 and 2 run p2 → p3 both; lane 1 (p2 → q0) meets them at p2 only.
+    assert_eq!(kinds, [Junction::Within, Junction::Entry, Junction::Within]);
+}
