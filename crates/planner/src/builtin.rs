@@ -153,10 +153,10 @@ impl<'p> BuiltinPlanner<'p> {
 
     /// What a sheet holds, relative to its feed time: every nip from the
     /// lead reaching it until the trail passes it plus the gap; a director's
-    /// gate (against its other lanes) while the sheet passes the lanes'
-    /// junction ([`Junction`]: the entry of a split, the exit of a merge)
-    /// plus the gap, or from lead in to trail out of a cross director, then
-    /// the switch time; an inverter whole; an engine's imaging for its image time; the
+    /// gate (against its other lanes) while the sheet passes the half of the
+    /// lane next to the lanes' junction ([`Junction`]: the entry of a split,
+    /// the exit of a merge) plus the gap, or from lead in to trail out of a
+    /// cross director, then the switch time; an inverter whole; an engine's imaging for its image time; the
     /// feeder for its feed interval; spaced or shared lanes (imports). On an
     /// imported machine its domain's exact holds replace nips and directors.
     fn holds(&self, shape: &Shape) -> Vec<Hold> {
@@ -193,15 +193,19 @@ impl<'p> BuiltinPlanner<'p> {
                         .filter(|&j| j != lane.index)
                         .map(|j| Resource::DirectorLane(m, j))
                         .collect();
-                    // The gate guards the lanes' junction: held while the
-                    // sheet passes it, plus the gap, then the switch.
-                    let passing = |at: f64| {
-                        let tail = shape.time_at(at + shape.sheet_m) + nip_gap;
-                        (shape.time_at(at), tail)
+                    // The gate guards the lanes' junction and the half of
+                    // the lane next to it (where the lanes are close):
+                    // held while the sheet passes that half, plus the gap,
+                    // then the switch.
+                    let passing = |from: f64, to: f64| {
+                        let tail = shape.time_at(to + shape.sheet_m) + nip_gap;
+                        (shape.time_at(from), tail)
                     };
+                    let (a, b) = (shape.port_m[i], shape.port_m[i + 1]);
+                    let half = 0.5 * (b - a);
                     let (start, end) = match self.path.junction(leg.lane) {
-                        Junction::Entry => passing(shape.port_m[i]),
-                        Junction::Exit => passing(shape.port_m[i + 1]),
+                        Junction::Entry => passing(a, a + half),
+                        Junction::Exit => passing(b - half, b),
                         Junction::Within => (enter, leave),
                     };
                     holds.push(Hold {

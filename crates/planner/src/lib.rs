@@ -23,8 +23,8 @@
 //!    order), each the fastest route honouring that assignment
 //!    (`topology::PaperPath::fastest_route`); for cycles also, for each
 //!    image, the fastest routes that enter or leave that engine by its other
-//!    ramp (an engine's merge and split directors are held while a sheet
-//!    passes their junction at the process speed, so sheets sharing an
+//!    ramp (an engine's merge and split gates are held while a sheet
+//!    passes half their lane at the process speed, so sheets sharing an
 //!    engine often need different sides; sheet by sheet the evaluation
 //!    budget goes to the fastest routes). Built once, cached.
 //! 2. **Shape.** On each route the sheet's timing shape is fixed: boundary
@@ -35,10 +35,10 @@
 //!    left the engine). From it, the
 //!    intervals (relative to the feed time) in which the sheet holds each
 //!    nip and inverter (lead in → trail out, plus the minimum gap), each
-//!    director's gate (while the sheet passes the junction of its lanes,
-//!    `topology::Junction`: a split's entry, a merge's exit, a cross
-//!    director's whole lane; plus the gap and the switch time, against the
-//!    other lanes), each engine's imaging (image time), feeders and shared
+//!    director's gate (while the sheet passes the half of its lane next to
+//!    the lanes' junction, `topology::Junction`: a split's entry, a merge's
+//!    exit; a cross director's whole lane; plus the gap and the switch
+//!    time, against the other lanes), each engine's imaging (image time), feeders and shared
 //!    or spaced lanes (imported resource holds) ([`reserve`]). With
 //!    [`ImportedRules`] (a machine imported from PDDL) a lane holds the
 //!    domain's exact resource intervals instead, and routes pass no
@@ -109,14 +109,8 @@
 //! engines (colour capacity is the scarcer). This keeps planning fast and
 //! the plans simple, at a cost in throughput on congested paths: on the
 //! PARC fixture a rigid pass through a shared director or engine resonates
-//! with the sheets planned after it. On a cycle of a job mixing simplex and
-//! duplex sheets, what binds is the return path after the inverter: there a
-//! duplex sheet's pass is tied to its place in the output order, and one
-//! resting sheet blocks the next. With the holds of the nips on its last
-//! five modules left out (an experiment that lets sheets wait there on top
-//! of each other, not a physical model) the search finds a cycle at the
-//! bound; leaving out those of any other group of modules gains nothing
-//! (see the issue notes for figures).
+//! with the sheets planned after it (see the issue notes for figures and
+//! for experiments on what binds a mixed job's cycle).
 
 pub mod bound;
 mod builtin;

@@ -26,8 +26,8 @@ const VERIFY_RATE_HZ: f64 = 2000.0;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Sharing {
     /// The fixture's: a nip grips one sheet at a time (plus the gap), a
-    /// director's gate switches only between sheets passing its lanes'
-    /// junction (plus the gap and its switch time).
+    /// director's gate switches only between sheets passing the half of
+    /// their lanes next to the junction (plus the gap and its switch time).
     Fixture,
     /// An imported machine's domain (its exact resource holds, checked by
     /// the domain's own validator, VAL): nips and directors are not checked.
@@ -114,16 +114,19 @@ pub fn verify_sharing(
                     .push((enter, leave, name.clone())),
                 ModuleKind::Director { switch_time_ms, .. } if fixture => {
                     // The gate, at the lanes' junction: busy while the
-                    // sheet passes it (plus the gap), then switching.
-                    let passing = |s: f64| {
+                    // sheet passes the half of the lane next to it (plus
+                    // the gap), then switching.
+                    let passing = |from: f64, to: f64| {
                         (
-                            time_at(&trajectory, s),
-                            time_at(&trajectory, s + r.length_m) + gap,
+                            time_at(&trajectory, from),
+                            time_at(&trajectory, to + r.length_m) + gap,
                         )
                     };
+                    let end = p.waypoints[i + 1].s_m;
+                    let half = 0.5 * (end - start);
                     let (a, b) = match path.junction(lane) {
-                        Junction::Entry => passing(start),
-                        Junction::Exit => passing(p.waypoints[i + 1].s_m),
+                        Junction::Entry => passing(start, start + half),
+                        Junction::Exit => passing(end - half, end),
                         Junction::Within => (enter, leave),
                     };
                     directors.entry(m).or_default().push((

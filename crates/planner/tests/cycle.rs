@@ -96,9 +96,10 @@ fn a_duplex_job_runs_at_the_inverters_bound() {
     assert!(in_page_order(&plans));
     // The bound: one inverter pass per sheet, 0.6794 s: 88.3 ppm. Every
     // engine pass holds the engine's merge and split gates while the sheet
-    // passes their junction at the process speed, against the other lanes:
-    // the greedy placement finds a cycle at 78 ppm only (sheet by sheet: 75
-    // ppm); the depth-first search finds one at the bound.
+    // passes the half of their lanes next to the junction at the process
+    // speed, against the other lanes: the greedy placement finds a cycle at
+    // 80 ppm only (sheet by sheet: 63 ppm); the depth-first search finds one
+    // at the bound.
     assert!(
         ppm >= 0.99 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
@@ -141,25 +142,26 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     let (plans, findings, ppm, bound) = plan_job(sheets);
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // Sheet by sheet the planner reaches 108 ppm on 240 such sheets; on its
-    // cycle, 142 (bound 176.6; 131 with the greedy placement alone).
+    // Sheet by sheet the planner reaches 89 ppm on 240 such sheets; on its
+    // cycle, 132 (bound 176.6; 131 with the greedy placement alone).
     assert!(
-        ppm >= 0.78 * bound,
+        ppm >= 0.70 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }
 
 /// Simplex sheets leave through one output: its lane's pitch bounds them
 /// (200.4 ppm). Sheets from the four engines merge onto highway 1 through
-/// its on-ramps, whose gates are held only while a sheet passes their
-/// junction, so the cycle interleaves them at the output's pace.
+/// its on-ramps, whose gates are held only while a sheet passes the half of
+/// the ramp next to its exit, so the cycle interleaves them at nearly the
+/// output's pace (97 %; 88.5 % with gates held over the whole module).
 #[test]
 fn a_simplex_job_runs_at_its_outputs_bound() {
     let (plans, findings, ppm, bound) = plan_job(vec![(Ink::Mono, None); 96]);
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
     assert!(
-        ppm >= 0.97 * bound,
+        ppm >= 0.95 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }

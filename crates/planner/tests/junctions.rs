@@ -1,8 +1,9 @@
-//! A director's gate guards its lanes' junction (the join's exit here):
-//! two sheets may be inside the join at once on different lanes, but not
-//! pass its junction within a sheet's passage, the gap and the switch time
-//! of each other. Each sheet is planned alone, on one branch, and the
-//! second one's release sets when it reaches the junction.
+//! A director's gate guards its lanes' junction (the join's exit here) and
+//! the half of each lane next to it: two sheets may be inside the join at
+//! once on different lanes, but not pass that half within a sheet's
+//! passage, the gap and the switch time. Each sheet is planned alone, on
+//! one branch, and the second one's release sets when it reaches the
+//! junction.
 
 mod common;
 
@@ -65,10 +66,11 @@ fn sheets_share_a_merge_but_not_its_junction() {
     let probe = alone(&path, &r[1], "a1");
     let (t1, v1) = at_junction(&path, &first);
     let (t2, _) = at_junction(&path, &probe);
-    // The first sheet's tail passes the junction at t1 + 0.2/v1; with the
-    // gap (20 mm) and the switch time (5 ms), the second lead may follow
+    // The gate guards the last half of each lane (75 mm). The first
+    // sheet's tail passes the junction at t1 + 0.2/v1; with the gap (20 mm)
+    // and the switch time (5 ms), the second lead may enter that half
     // 10 ms after that, while the first sheet is still in the module.
-    let clear = t1 + (0.2 + 0.02) / v1 + 0.005 + 0.010;
+    let clear = t1 + (0.2 + 0.02 + 0.075) / v1 + 0.005 + 0.010;
     let overlap = t1 + 0.1 / v1;
     let mut verdict = |at: f64| {
         r[1].release_ns = ((at - t2).max(0.0) * 1e9) as u64 + probe.feed_ns;

@@ -90,7 +90,8 @@ pub enum ModuleKind {
     Nip,
     /// Switches sheets between lanes: off-ramp (split), on-ramp (merge),
     /// cross-connection. Its gate switches only between sheets, and guards
-    /// the port where its lanes meet ([`crate::Junction`]).
+    /// the port where its lanes meet ([`crate::Junction`]) and the half of
+    /// each lane next to it.
     Director {
         /// Which way it joins lanes.
         role: DirectorRole,

@@ -1,7 +1,8 @@
-//! A director's gate guards the junction of its lanes: the port they share.
-//! On the PARC fixture, checked against the drawing: lanes that share a
-//! port as their junction are drawn apart everywhere else, so two sheets on
-//! different lanes meet only there.
+//! A director's gate guards the junction of its lanes (the port they share)
+//! and the half of each lane next to it. On the PARC fixture, checked
+//! against the drawing: lanes meet at their junction and are more than
+//! 10 mm apart beyond that half, so two sheets on different lanes can only
+//! touch where the gate keeps them apart.
 
 use topology::{Junction, ModuleKind, PaperPath};
 
@@ -41,11 +42,6 @@ fn splits_meet_at_their_entry_merges_at_their_exit_crossings_within() {
     assert_eq!(seen, [36, 36, 24]);
 }
 
-/// How far a sheet's lead (or tail) is from a junction while another
-/// sheet passes it on another lane, at least, mm: the planner's default gap
-/// (20 mm) plus the switch time at highway speed (20 ms at 1.5 m/s).
-const CLEAR_MM: f64 = 50.0;
-
 /// Points every millimetre along a lane's drawing, with their distance
 /// from its junction end.
 fn samples(g: &topology::Geometry, from_end: bool) -> Vec<((f64, f64), f64)> {
@@ -82,17 +78,22 @@ fn lanes_of_a_split_or_merge_are_drawn_apart_but_at_their_junction() {
                     "{}: lanes {meet} mm apart at their junction",
                     path.modules[m].id
                 );
-                // A sheet clear of the junction on one lane is clear of the other lane.
-                for &(p, d) in sa.iter().filter(|s| s.1 >= CLEAR_MM) {
-                    let near = sb
-                        .iter()
-                        .map(|q| distance(p, q.0))
-                        .fold(f64::INFINITY, f64::min);
-                    assert!(
-                        near > 10.0,
-                        "{}: {d} mm from the junction, {near} mm from the other lane",
-                        path.modules[m].id
-                    );
+                // The gate guards the half of each lane next to the
+                // junction: beyond it, each lane is more than 10 mm from
+                // the other (a sheet there cannot touch one passing it).
+                for (sx, sy) in [(&sa, &sb), (&sb, &sa)] {
+                    let half = 0.5 * sx.last().map_or(0.0, |s| s.1);
+                    for &(p, d) in sx.iter().filter(|s| s.1 >= half) {
+                        let near = sy
+                            .iter()
+                            .map(|q| distance(p, q.0))
+                            .fold(f64::INFINITY, f64::min);
+                        assert!(
+                            near > 10.0,
+                            "{}: {d} mm from the junction, {near} mm from the other lane",
+                            path.modules[m].id
+                        );
+                    }
                 }
                 pairs += 1;
             }

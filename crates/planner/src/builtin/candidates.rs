@@ -176,9 +176,9 @@ impl BuiltinPlanner<'_> {
     /// Other ways into and out of the engines of `route`: for each image,
     /// the fastest route avoiding the plain nip module two lanes before the
     /// engine (the ramp the sheet came down or up) or two lanes after it
-    /// (the ramp it leaves by). An engine's merge and split directors are
-    /// held for a whole pass at the process speed and switch only between
-    /// sheets, so entering or leaving from the other side is often what
+    /// (the ramp it leaves by). An engine's merge and split gates are held
+    /// while a sheet passes half their lane at the process speed and switch
+    /// only between sheets, so entering or leaving from the other side is often what
     /// lets two sheets share an engine.
     fn side_variants(&self, request: &RouteRequest, route: &Route) -> Vec<Route> {
         let mut out = Vec::new();

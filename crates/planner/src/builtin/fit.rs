@@ -127,9 +127,9 @@ impl BuiltinPlanner<'_> {
 
 /// Sorts a candidate's compiled holds into segments between waits. A hold
 /// starting at a wait's nominal time spans the wait: the lead stands at
-/// that port while the sheet waits, and a module held as a whole from the
-/// lead's arrival at its entry (a director, an inverter) is held meanwhile,
-/// as the verifier counts it. A hold ending at a wait's time ends before it.
+/// that port while the sheet waits, and a module held from the lead's
+/// arrival at its entry (an inverter, a split's gate, a cross director) is
+/// held meanwhile, as the verifier counts it. A hold ending at a wait's time ends before it.
 pub(super) fn split_segments(c: &mut Candidate) {
     let waits: Vec<u64> = c
         .shape
