@@ -21,15 +21,19 @@ fn alone(path: &PaperPath, r: &SheetRequest, avoid: &str) -> SheetPlan {
     BuiltinPlanner::new(path, cfg).plan(r).expect("planned")
 }
 
-/// When the lead reaches the join's exit, and the speed there (s, m/s).
-fn at_junction(path: &PaperPath, p: &SheetPlan) -> (f64, f64) {
+/// Position of the join's lane on `p`'s route.
+fn join_lane(path: &PaperPath, p: &SheetPlan) -> usize {
     let join = path.module("join").expect("join");
-    let i = p
-        .route
+    p.route
         .lanes
         .iter()
         .position(|&l| path.lanes[l].module == join)
-        .expect("through the join");
+        .expect("through the join")
+}
+
+/// When the lead reaches the join's exit, and the speed there (s, m/s).
+fn at_junction(path: &PaperPath, p: &SheetPlan) -> (f64, f64) {
+    let i = join_lane(path, p);
     assert_eq!(path.junction(p.route.lanes[i]), Junction::Exit);
     let w = &p.waypoints[i + 1];
     (w.t_ns as f64 * 1e-9, w.v)
@@ -37,14 +41,7 @@ fn at_junction(path: &PaperPath, p: &SheetPlan) -> (f64, f64) {
 
 /// When the lead enters the join, s.
 fn entry_time(path: &PaperPath, p: &SheetPlan) -> f64 {
-    let join = path.module("join").expect("join");
-    let i = p
-        .route
-        .lanes
-        .iter()
-        .position(|&l| path.lanes[l].module == join)
-        .expect("through the join");
-    p.waypoints[i].t_ns as f64 * 1e-9
+    p.waypoints[join_lane(path, p)].t_ns as f64 * 1e-9
 }
 
 #[test]
