@@ -188,7 +188,7 @@ impl BuiltinPlanner<'_> {
                     continue;
                 };
                 let m = self.path.lanes[l].module;
-                if !matches!(self.path.modules[m].kind, ModuleKind::Nip)
+                if !matches!(self.path.modules[m].kind, ModuleKind::Nip | ModuleKind::Inverter { .. })
                     || request.avoid.contains(&m)
                 {
                     continue;

@@ -200,22 +200,27 @@ fn engine(m: &mut Modules, e: usize, ink: Ink, a: usize, k: usize) {
         tl(&e_out, &format!("{split}.out-down"), out_down(xout, y)),
     ];
     m.push(&split, director(DirectorRole::OffRamp), Some(&group), lanes);
-    m.chain(
-        &format!("{id}-to-hw{k}"),
-        &group,
-        &format!("{split}.out-up"),
-        &format!("{}.in-below", hw_id(k, a + 3)),
-        vertical(xout + R, y + R, top, 1),
-        TRANSPORT_NIPS,
-    );
-    m.chain(
-        &format!("{id}-to-hw{}", k + 1),
-        &group,
-        &format!("{split}.out-down"),
-        &format!("{}.in-above", hw_id(k + 1, a + 3)),
-        vertical(xout + R, y - R, bottom, 1),
-        TRANSPORT_NIPS,
-    );
+    // The exit towards highway-2 turns the sheet over (PARC's MergeInvert).
+    let exits = [
+        (k, "out-up", "in-below", vertical(xout + R, y + R, top, 1)),
+        (k + 1, "out-down", "in-above", vertical(xout + R, y - R, bottom, 1)),
+    ];
+    for (to, out, inn, segments) in exits {
+        let (from, into) = (format!("{split}.{out}"), format!("{}.{inn}", hw_id(to, a + 3)));
+        let exit_id = format!("{id}-to-hw{to}");
+        if to == 2 {
+            let inverter = ModuleKind::Inverter {
+                dwell_ms: INVERTER_DWELL_MS,
+            };
+            let lanes = segments
+                .into_iter()
+                .map(|g| tl(&from, &into, g))
+                .collect();
+            m.push(&exit_id, inverter, Some(&group), lanes);
+        } else {
+            m.chain(&exit_id, &group, &from, &into, segments, TRANSPORT_NIPS);
+        }
+    }
 }
 
 /// The crossover of column `c`: down from highway-1 to highway-3 or up from

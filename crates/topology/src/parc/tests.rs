@@ -167,7 +167,14 @@ fn hypermodular_matches_fig1() {
     assert_eq!(spec.modules.len(), 162);
     assert_eq!(count(&|k| matches!(k, ModuleKind::Feeder { .. })), 3);
     assert_eq!(count(&|k| matches!(k, ModuleKind::Output { .. })), 3);
-    assert_eq!(count(&|k| matches!(k, ModuleKind::Inverter { .. })), 1);
+    // The return path's inverter and each engine's exit towards highway-2.
+    assert_eq!(count(&|k| matches!(k, ModuleKind::Inverter { .. })), 5);
+    for e in 1..=4 {
+        let kind = |id: String| &spec.modules.iter().find(|m| m.id == id).unwrap().kind;
+        let (hw2, other) = if e <= 2 { (2, 1) } else { (2, 3) };
+        assert!(matches!(kind(format!("engine-{e}-to-hw{hw2}")), ModuleKind::Inverter { .. }));
+        assert!(matches!(kind(format!("engine-{e}-to-hw{other}")), ModuleKind::Nip));
+    }
     let engines: Vec<Ink> = spec
         .modules
         .iter()
@@ -308,12 +315,35 @@ fn duplex_routes_exist_between_every_feeder_and_output() {
             };
             let route = path.fastest_route(&request);
             let route = route.unwrap_or_else(|| panic!("no duplex route feeder-{k} -> output-{o}"));
-            let inverts = route
-                .lanes
+            // Turned over an odd number of times between the two images.
+            let (front, back) = (route.marks[0].0, route.marks[1].0);
+            let inverts = route.lanes[front..back]
                 .iter()
                 .filter(|&&l| path.lanes[l].inverts)
                 .count();
-            assert_eq!(inverts, 1);
+            assert_eq!(inverts % 2, 1, "feeder-{k} -> output-{o}");
         }
+    }
+}
+
+#[test]
+fn a_duplex_sheet_is_turned_over_between_the_engine_columns() {
+    use crate::{Mark, RouteRequest, Side};
+    let path = crate::PaperPath::build(&hypermodular()).unwrap();
+    let mark = |side, ink| Mark { side, ink };
+    let id = |m: &str| path.module(m).unwrap();
+    // Front in the left column, back in the right: no return path.
+    for (front, back) in [(1, 2), (1, 4), (3, 2), (3, 4)] {
+        let request = RouteRequest {
+            feeder: path.module("feeder-1"),
+            output: path.module("output-1"),
+            marks: vec![mark(Side::Front, Ink::Mono), mark(Side::Back, Ink::Mono)],
+            engines: vec![id(&format!("engine-{front}")), id(&format!("engine-{back}"))],
+            ..Default::default()
+        };
+        let route = path.fastest_route(&request).unwrap();
+        let modules: Vec<usize> = route.lanes.iter().map(|&l| path.lanes[l].module).collect();
+        assert!(!modules.contains(&id("inverter")), "engine-{front} -> engine-{back}");
+        assert!(modules.contains(&id(&format!("engine-{front}-to-hw2"))));
     }
 }
