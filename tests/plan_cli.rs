@@ -136,19 +136,19 @@ fn svg_chart_has_a_bar_for_every_stay_in_a_charted_module() {
     ] {
         assert!(svg.contains(&format!(">{label}<")), "{label} missing");
     }
-    // One filled bar per visit of a feeder, engine, inverter or output,
-    // counted independently from the JSON routes (a duplex sheet visits an
-    // engine twice).
+    // One filled bar per visit of a feeder, engine, inverter (the return
+    // path's, or an engine's exit towards highway-2) or output, counted
+    // independently from the JSON routes (a duplex sheet visits an engine
+    // twice).
     let charted = |m: &str| {
-        ["feeder-", "engine-", "inverter", "output-"]
-            .iter()
-            .any(|p| {
-                m.starts_with(p)
-                    && !m.contains("-from-")
-                    && !m.contains("-to-")
-                    && !m.ends_with("-merge")
-                    && !m.ends_with("-split")
-            })
+        let engine = m
+            .strip_prefix("engine-")
+            .is_some_and(|n| n.chars().all(|c| c.is_ascii_digit()));
+        engine
+            || m == "inverter"
+            || (m.starts_with("engine-") && m.ends_with("-to-hw2"))
+            || m.starts_with("feeder-")
+            || m.starts_with("output-")
     };
     let visits: usize = v["per_sheet"]
         .as_array()
@@ -205,12 +205,17 @@ fn utilization_of_the_binding_module_matches_the_throughput() {
     // Every sheet crosses it: it is among the busiest (an engine may tie).
     let top = v["utilization"][0]["busy"].as_f64().unwrap();
     assert!(got >= top - 0.01, "output-1 {got}, busiest {top}");
-    // Duplex at the inverter's bound: the inverter never rests.
+    // Duplex round the return path (the engines' inverting exits failed):
+    // every sheet passes its inverter once, which sets the bound, so the
+    // inverter's load is the throughput's share of the bound.
     let v = plan_json(&[
         "scenarios/mixed-long.ron",
         "--set",
         "jobs[0].sheets=Uniform(count: 64, front: Mono, back: Mono)",
+        "--set",
+        r#"disturbances.failed_modules=["engine-1-to-hw2","engine-2-to-hw2","engine-3-to-hw2","engine-4-to-hw2"]"#,
     ]);
+    assert_eq!(v["bound_limited_by"], "duplex path (inverter) flow");
     let share = v["throughput_ppm"].as_f64().unwrap() / v["throughput_bound_ppm"].as_f64().unwrap();
     assert!(
         (busy(&v, "inverter") - share).abs() < 0.01,

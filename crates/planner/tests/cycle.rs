@@ -54,7 +54,7 @@ fn plan_job_with(
         .map(|p| p.expect("every sheet planned"))
         .collect();
     let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
-    let bound = throughput_bound(&path, &reqs, cfg.min_gap_m, &[]).sheets_per_min;
+    let bound = throughput_bound(&path, &reqs, cfg.min_gap_m, &cfg.avoid).sheets_per_min;
     (plans.clone(), findings, steady_ppm(&plans), bound)
 }
 
@@ -89,26 +89,28 @@ fn plan_checked(
     (plans, planner.cycles())
 }
 
+/// Turned over at the engines (front in the left column of engines, back
+/// in the right), duplex sheets need no return path: the engines bound the
+/// job (175 ppm, twice the return inverter's 88.3). A cycle of 4 sheets
+/// gives two to the mono pair and two to the colour pair (engine-1 and -4,
+/// 800 ms images): 149.7 ppm, 85.5 %.
 #[test]
-fn a_duplex_job_runs_at_the_inverters_bound() {
+fn a_duplex_job_is_turned_over_at_the_engines() {
     let (plans, findings, ppm, bound) = plan_job(vec![(Ink::Mono, Some(Ink::Mono)); 96]);
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // The bound: one inverter pass per sheet, 0.6794 s: 88.3 ppm. Every
-    // engine pass holds the engine's merge and split gates while the sheet
-    // passes the half of their lanes next to the junction at the process
-    // speed, against the other lanes: the greedy placement finds a cycle at
-    // 80 ppm only (sheet by sheet: 63 ppm); the depth-first search finds one
-    // at the bound.
-    assert!(
-        ppm >= 0.99 * bound,
-        "{ppm:.1} ppm against a bound of {bound:.1}"
-    );
+    assert!(ppm >= 0.8 * bound, "{ppm:.1} ppm against a bound of {bound:.1}");
+    let path = parc();
+    let inverter = path.module("inverter").expect("fixture");
+    let by_return = plans
+        .iter()
+        .filter(|p| p.route.lanes.iter().any(|&l| path.lanes[l].module == inverter))
+        .count();
+    assert!(by_return < plans.len() / 4, "{by_return} of {} round the return path", plans.len());
 }
 
-/// With the search off, the duplex job keeps the greedy placement's cycle,
-/// a whole inverter pass lost every other sheet (about 90 % of the bound;
-/// with the search: the bound, see above).
+/// With the search off, the duplex job keeps the greedy placement's cycle
+/// (108 ppm, 62 % of the bound; with the search: 85 %, see above).
 #[test]
 fn the_cycle_search_can_be_turned_off() {
     let cfg = PlannerConfig {
@@ -120,7 +122,7 @@ fn the_cycle_search_can_be_turned_off() {
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
     assert!(
-        ppm < 0.95 * bound,
+        ppm < 0.8 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}: the search ran"
     );
 }
@@ -142,8 +144,8 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     let (plans, findings, ppm, bound) = plan_job(sheets);
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // Sheet by sheet the planner reaches 89 ppm on 240 such sheets; on its
-    // cycle, 132 (bound 176.6; 131 with the greedy placement alone).
+    // On its cycle the planner reaches 150 ppm on 240 such sheets (bound
+    // 200.4, the output's; 131 with the greedy placement alone).
     assert!(
         ppm >= 0.70 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"

@@ -29,8 +29,9 @@ fn an_engine_is_also_entered_and_left_by_its_other_ramps() {
         .into_iter()
         .filter(|c| c.engines == [engine])
         .collect();
-    // The ramps into and out of the engine each route takes (the plain nip
-    // modules next to its merge and split directors).
+    // The ramps into and out of the engine each route takes (the one-lane
+    // modules next to its merge and split directors: plain nips, or the
+    // inverter of the exit towards highway-2).
     let ramps = |c: &super::Candidate| {
         let at = c.route.marks[0].0;
         let module = |j: usize| path.lanes[c.route.lanes[j]].module;
@@ -41,7 +42,10 @@ fn an_engine_is_also_entered_and_left_by_its_other_ramps() {
     sides.dedup();
     for &(into, out_of) in &sides {
         assert!(matches!(path.modules[into].kind, ModuleKind::Nip));
-        assert!(matches!(path.modules[out_of].kind, ModuleKind::Nip));
+        assert!(matches!(
+            path.modules[out_of].kind,
+            ModuleKind::Nip | ModuleKind::Inverter { .. }
+        ));
     }
     // The fastest route enters from one highway and leaves to one; others
     // use the other ramp on at least one side.
