@@ -176,13 +176,6 @@ impl<'p> BuiltinPlanner<'p> {
             // An imported machine's exact holds say what its domain lets
             // lanes share: the fixture's nips and directors add nothing.
             let exact = self.config.imported.is_some();
-            if let Ok(relax) = std::env::var("PP_RELAX") {
-                let md = &self.path.modules[m];
-                let g = md.group.clone().unwrap_or_default();
-                if relax.split(',').any(|r| !r.is_empty() && (g == r || md.id.starts_with(r))) {
-                    continue;
-                }
-            }
             for (k, nip) in lane.nips.iter().enumerate().filter(|_| !exact) {
                 let at = shape.port_m[i] + nip.at_m;
                 let (s, e) = (shape.time_at(at), shape.time_at(at + shape.sheet_m));

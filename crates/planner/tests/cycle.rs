@@ -109,26 +109,8 @@ fn a_duplex_job_is_turned_over_at_the_engines() {
     assert!(by_return < plans.len() / 4, "{by_return} of {} round the return path", plans.len());
 }
 
-/// With the search off, the duplex job keeps the greedy placement's cycle
-/// (108 ppm, 62 % of the bound; with the search: 85 %, see above).
-#[test]
-fn the_cycle_search_can_be_turned_off() {
-    let cfg = PlannerConfig {
-        max_evaluations: 16,
-        cycle_search: 0,
-        ..PlannerConfig::default()
-    };
-    let (plans, findings, ppm, bound) = plan_job_with(vec![(Ink::Mono, Some(Ink::Mono)); 96], cfg);
-    assert!(findings.is_empty(), "{findings:?}");
-    assert!(in_page_order(&plans));
-    assert!(
-        ppm < 0.8 * bound,
-        "{ppm:.1} ppm against a bound of {bound:.1}: the search ran"
-    );
-}
-
-#[test]
-fn the_mixed_job_follows_its_cycle_without_violations() {
+/// The mixed job's pattern: mono and colour, simplex and duplex.
+fn mixed(n: usize) -> Vec<(Ink, Option<Ink>)> {
     use Ink::{Colour as C, Mono as M};
     let pattern = [
         (M, None),
@@ -140,14 +122,36 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
         (M, None),
         (M, Some(C)),
     ];
-    let sheets: Vec<_> = pattern.iter().copied().cycle().take(96).collect();
-    let (plans, findings, ppm, bound) = plan_job(sheets);
+    pattern.iter().copied().cycle().take(n).collect()
+}
+
+/// With the search off, the mixed job keeps the greedy placement's cycle
+/// (134 ppm, 67 % of the bound; with the search: 83 %, see below).
+#[test]
+fn the_cycle_search_can_be_turned_off() {
+    let cfg = PlannerConfig {
+        max_evaluations: 16,
+        cycle_search: 0,
+        ..PlannerConfig::default()
+    };
+    let (plans, findings, ppm, bound) = plan_job_with(mixed(96), cfg);
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // On its cycle the planner reaches 150 ppm on 240 such sheets (bound
-    // 200.4, the output's; 131 with the greedy placement alone).
     assert!(
-        ppm >= 0.70 * bound,
+        ppm < 0.75 * bound,
+        "{ppm:.1} ppm against a bound of {bound:.1}: the search ran"
+    );
+}
+
+#[test]
+fn the_mixed_job_follows_its_cycle_without_violations() {
+    let (plans, findings, ppm, bound) = plan_job(mixed(96));
+    assert!(findings.is_empty(), "{findings:?}");
+    assert!(in_page_order(&plans));
+    // On its cycle the planner reaches 165.6 ppm on 240 such sheets (bound
+    // 200.4, the output's; 133.6 with the greedy placement alone).
+    assert!(
+        ppm >= 0.80 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }

@@ -42,6 +42,10 @@ const STEPS: u64 = 64;
 /// Candidates per slot considered for the cycle.
 const CANDIDATES: usize = 64;
 
+/// Longest route time of a cycle's candidates, as a multiple of the
+/// slot's fastest (numerator, denominator): 1.5.
+const LONGEST: (u64, u64) = (3, 2);
+
 /// The wall-clock planning deadline, if the configuration sets one: the
 /// cycle search at a job's arrival counts as that sheet's planning, so past
 /// the deadline it takes the best cycle found so far, or none.
@@ -140,12 +144,20 @@ impl BuiltinPlanner<'_> {
         t_bound: u64,
         deadline: Deadline,
     ) -> Option<Cycle> {
-        // The quickest candidates of each slot (they are sorted by route time).
+        // The quickest candidates of each slot (they are sorted by route
+        // time), none over [`LONGEST`] times the fastest's time: a much
+        // longer route (a duplex sheet round the return path when the
+        // engines can turn it over) holds far more of the printer for the
+        // same sheet, yet, fed early, it often finishes first and the
+        // earliest-finishing fits take it (on the mixed job 2.898 s
+        // without them, 3.210 s with).
         let cands: Vec<Vec<Arc<Candidate>>> = slots
             .iter()
             .map(|r| {
-                self.candidates(r, output)
-                    .into_iter()
+                let all = self.candidates(r, output);
+                let fastest = all.iter().map(|c| c.tray_ns).min().unwrap_or(0);
+                all.into_iter()
+                    .filter(|c| c.tray_ns <= fastest.saturating_mul(LONGEST.0) / LONGEST.1)
                     .take(CANDIDATES)
                     .collect()
             })
