@@ -99,14 +99,26 @@ fn a_duplex_job_is_turned_over_at_the_engines() {
     let (plans, findings, ppm, bound) = plan_job(vec![(Ink::Mono, Some(Ink::Mono)); 96]);
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    assert!(ppm >= 0.8 * bound, "{ppm:.1} ppm against a bound of {bound:.1}");
+    assert!(
+        ppm >= 0.8 * bound,
+        "{ppm:.1} ppm against a bound of {bound:.1}"
+    );
     let path = parc();
     let inverter = path.module("inverter").expect("fixture");
     let by_return = plans
         .iter()
-        .filter(|p| p.route.lanes.iter().any(|&l| path.lanes[l].module == inverter))
+        .filter(|p| {
+            p.route
+                .lanes
+                .iter()
+                .any(|&l| path.lanes[l].module == inverter)
+        })
         .count();
-    assert!(by_return < plans.len() / 4, "{by_return} of {} round the return path", plans.len());
+    assert!(
+        by_return < plans.len() / 4,
+        "{by_return} of {} round the return path",
+        plans.len()
+    );
 }
 
 /// The mixed job's pattern: mono and colour, simplex and duplex.

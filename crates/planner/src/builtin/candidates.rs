@@ -188,8 +188,10 @@ impl BuiltinPlanner<'_> {
                     continue;
                 };
                 let m = self.path.lanes[l].module;
-                if !matches!(self.path.modules[m].kind, ModuleKind::Nip | ModuleKind::Inverter { .. })
-                    || request.avoid.contains(&m)
+                if !matches!(
+                    self.path.modules[m].kind,
+                    ModuleKind::Nip | ModuleKind::Inverter { .. }
+                ) || request.avoid.contains(&m)
                 {
                     continue;
                 }

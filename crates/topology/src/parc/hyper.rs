@@ -203,19 +203,24 @@ fn engine(m: &mut Modules, e: usize, ink: Ink, a: usize, k: usize) {
     // The exit towards highway-2 turns the sheet over (PARC's MergeInvert).
     let exits = [
         (k, "out-up", "in-below", vertical(xout + R, y + R, top, 1)),
-        (k + 1, "out-down", "in-above", vertical(xout + R, y - R, bottom, 1)),
+        (
+            k + 1,
+            "out-down",
+            "in-above",
+            vertical(xout + R, y - R, bottom, 1),
+        ),
     ];
     for (to, out, inn, segments) in exits {
-        let (from, into) = (format!("{split}.{out}"), format!("{}.{inn}", hw_id(to, a + 3)));
+        let (from, into) = (
+            format!("{split}.{out}"),
+            format!("{}.{inn}", hw_id(to, a + 3)),
+        );
         let exit_id = format!("{id}-to-hw{to}");
         if to == 2 {
             let inverter = ModuleKind::Inverter {
                 dwell_ms: INVERTER_DWELL_MS,
             };
-            let lanes = segments
-                .into_iter()
-                .map(|g| tl(&from, &into, g))
-                .collect();
+            let lanes = segments.into_iter().map(|g| tl(&from, &into, g)).collect();
             m.push(&exit_id, inverter, Some(&group), lanes);
         } else {
             m.chain(&exit_id, &group, &from, &into, segments, TRANSPORT_NIPS);
@@ -304,7 +309,8 @@ fn return_path(m: &mut Modules) {
 /// The PARC hypermodular printer fixture of the paper's Fig. 1: 3 feeders,
 /// 3 highways of 20 modules, 4 marking engines (engine-1 top left and
 /// engine-4 bottom right colour, engine-2 and engine-3 mono), 6 crossovers,
-/// a duplex return path with an inverter, 3 outputs; 162 modules. The
+/// an inverter at each engine's exit towards highway-2, a duplex return
+/// path with another, 3 outputs; 162 modules. The
 /// numbers are listed by [`header`](super::header).
 ///
 /// Three highways run left to right, [`HIGHWAY_PITCH_MM`] apart
@@ -315,7 +321,13 @@ fn return_path(m: &mut Modules) {
 /// columns of engine complexes (columns 4–7 and 11–14), one engine above
 /// highway-2 and one below: each engine is fed from the highway above and
 /// the highway below it (off-ramps in column a, a merge director, the
-/// engine, a split director, on-ramps in column a + 3). Crossovers go down
+/// engine, a split director, on-ramps in column a + 3). The on-ramp
+/// towards highway-2 is an inverter: as in PARC's own model of the machine
+/// (the IPC-2008 `etipp-4engine` domain, whose every engine complex has a
+/// `MergeInvert` besides its `Merge`), a sheet leaving an engine may be
+/// turned over on its way back into traffic, so a duplex sheet printed on
+/// its front in the left column of engines has its back printed in the
+/// right one without going round the return path. Crossovers go down
 /// from highway-1 to highway-3 in columns 2, 9, 16 and up from highway-3 to
 /// highway-1 in columns 1, 8, 15, passing highway-2 through cross directors.
 /// The duplex return path leaves highway-3 downwards in column 18, runs
@@ -414,7 +426,11 @@ pub(super) fn header() -> Vec<String> {
             ENGINE_COLS[1],
             ENGINE_COLS[1] + 3
         ),
-        "  from and returning to both neighbouring highways.".into(),
+        "  from and returning to both neighbouring highways; the exit towards highway-2".into(),
+        format!(
+            "  is an inverter (dwell {INVERTER_DWELL_MS} ms; PARC's MergeInvert of etipp-4engine), the"
+        ),
+        "  other a plain nip module.".into(),
         format!("- engines: imaging path {ENGINE_MM} mm, process speed {PROCESS_SPEED_MPS} m/s,"),
         format!("  image time {MONO_IMAGE_MS} ms (mono) and {COLOUR_IMAGE_MS} ms (colour)."),
         format!(

@@ -172,8 +172,14 @@ fn hypermodular_matches_fig1() {
     for e in 1..=4 {
         let kind = |id: String| &spec.modules.iter().find(|m| m.id == id).unwrap().kind;
         let (hw2, other) = if e <= 2 { (2, 1) } else { (2, 3) };
-        assert!(matches!(kind(format!("engine-{e}-to-hw{hw2}")), ModuleKind::Inverter { .. }));
-        assert!(matches!(kind(format!("engine-{e}-to-hw{other}")), ModuleKind::Nip));
+        assert!(matches!(
+            kind(format!("engine-{e}-to-hw{hw2}")),
+            ModuleKind::Inverter { .. }
+        ));
+        assert!(matches!(
+            kind(format!("engine-{e}-to-hw{other}")),
+            ModuleKind::Nip
+        ));
     }
     let engines: Vec<Ink> = spec
         .modules
@@ -338,12 +344,18 @@ fn a_duplex_sheet_is_turned_over_between_the_engine_columns() {
             feeder: path.module("feeder-1"),
             output: path.module("output-1"),
             marks: vec![mark(Side::Front, Ink::Mono), mark(Side::Back, Ink::Mono)],
-            engines: vec![id(&format!("engine-{front}")), id(&format!("engine-{back}"))],
+            engines: vec![
+                id(&format!("engine-{front}")),
+                id(&format!("engine-{back}")),
+            ],
             ..Default::default()
         };
         let route = path.fastest_route(&request).unwrap();
         let modules: Vec<usize> = route.lanes.iter().map(|&l| path.lanes[l].module).collect();
-        assert!(!modules.contains(&id("inverter")), "engine-{front} -> engine-{back}");
+        assert!(
+            !modules.contains(&id("inverter")),
+            "engine-{front} -> engine-{back}"
+        );
         assert!(modules.contains(&id(&format!("engine-{front}-to-hw2"))));
     }
 }

@@ -4,9 +4,9 @@
 //! The greedy placement
 //! ([`place_in_order`](crate::builtin::BuiltinPlanner::place_in_order))
 //! commits each slot to its earliest fit: the quickest candidate of one slot may take
-//! the director lanes or the inverter time that the next slots need (a mono
-//! duplex job placed greedily waits a whole inverter pass every other
-//! sheet). The search keeps the slot order and the exit windows of the
+//! the director lanes or the engine time that the next slots need (the
+//! mixed job of `scenarios/mixed-long.ron` placed greedily repeats every
+//! 3.593 s, searched every 2.898 s). The search keeps the slot order and the exit windows of the
 //! greedy placement but backtracks: at each slot it tries the
 //! [`BRANCHING`] earliest-finishing candidates in turn, within a budget of
 //! slot visits (each fits every candidate of one slot) per slot order
