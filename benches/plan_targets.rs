@@ -4,7 +4,9 @@
 //! 240 sheets all mono duplex or all mono simplex), each on four engines and
 //! on one (engines 2–4 failed), the four-to-one ratio, and planning time per
 //! sheet (p50, p99, max; the max includes a cycled job's cycle search).
-//! Also the embedded default scenario (three overlapping jobs).
+//! Also the mixed and duplex jobs turned over only on the return path (the
+//! engines' inverting exits failed), and the embedded default scenario
+//! (three overlapping jobs).
 //!
 //! Every figure is what `paperpath plan --json` reports (this runs the
 //! binary). Throughput is deterministic; planning times depend on the
@@ -17,6 +19,8 @@ use std::path::Path;
 use std::process::Command;
 
 const ONE_ENGINE: &str = r#"disturbances.failed_modules=["engine-2","engine-3","engine-4"]"#;
+
+const RETURN_ONLY: &str = r#"disturbances.failed_modules=["engine-1-to-hw2","engine-2-to-hw2","engine-3-to-hw2","engine-4-to-hw2"]"#;
 
 /// The job's sheets as a `--set` override (`None`: the scenario's own).
 const MIXES: [(&str, Option<&str>); 3] = [
@@ -55,6 +59,15 @@ fn main() {
             "",
             ppm[0] / ppm[1].max(1e-9)
         );
+    }
+    // The same jobs turned over only on the return path (the engines'
+    // inverting exits failed): what the fixture's one inverter allowed.
+    for (name, sheets) in &MIXES[..2] {
+        let mut sets: Vec<&str> = sheets.iter().copied().collect();
+        sets.push(RETURN_ONLY);
+        if let Some(r) = plan(Some(&long), &sets) {
+            row(&format!("{name}, return only"), 4, &r);
+        }
     }
     if let Some(r) = plan(None, &[]) {
         row("default scenario", 4, &r);
