@@ -223,12 +223,11 @@ fn busy_s(
     }
 }
 
-/// The slowest nip's top speed on a module's lanes, m/s.
+/// The slowest nominal speed of a module's lanes, m/s.
 fn lane_speed(path: &topology::PaperPath, m: usize) -> f64 {
     path.modules[m]
         .lanes
         .iter()
-        .flat_map(|&l| path.lanes[l].nips.iter().map(|n| n.v_max))
-        .fold(f64::INFINITY, f64::min)
-        .clamp(0.05, 1e3)
+        .map(|&l| path.nominal_speed(l))
+        .fold(1e3, f64::min)
 }

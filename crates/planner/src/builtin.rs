@@ -167,12 +167,7 @@ impl<'p> BuiltinPlanner<'p> {
             let gap_ns = |v: f64| (self.config.min_gap_m / v.max(0.05) * 1e9) as u64;
             // The gap at the lane's nominal speed (its slowest nip), not the
             // sheet's: a sheet coming to rest would otherwise make it huge.
-            let nominal = lane
-                .nips
-                .iter()
-                .map(|n| n.v_max)
-                .fold(f64::INFINITY, f64::min);
-            let nip_gap = gap_ns(nominal.min(1e3));
+            let nip_gap = gap_ns(self.path.nominal_speed(leg.lane));
             // An imported machine's exact holds say what its domain lets
             // lanes share: the fixture's nips and directors add nothing.
             let exact = self.config.imported.is_some();

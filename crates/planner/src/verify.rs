@@ -95,7 +95,7 @@ pub fn verify_sharing(
             let leave = time_at(&trajectory, p.waypoints[i + 1].s_m + r.length_m);
             // Half the planned gap: the reconstruction lands up to a sample
             // later than the plan's exact profile.
-            let gap = 0.5 * min_gap_m / lane_speed(path, lane);
+            let gap = 0.5 * min_gap_m / path.nominal_speed(lane);
             for (k, nip) in path.lanes[lane].nips.iter().enumerate().filter(|_| fixture) {
                 let (a, b) = (
                     time_at(&trajectory, start + nip.at_m),
@@ -187,15 +187,6 @@ pub fn verify_sharing(
     }
     check_order(path, plans, &mut v);
     v
-}
-
-fn lane_speed(path: &PaperPath, lane: usize) -> f64 {
-    path.lanes[lane]
-        .nips
-        .iter()
-        .map(|n| n.v_max)
-        .fold(f64::INFINITY, f64::min)
-        .clamp(0.05, 10.0)
 }
 
 /// Route continuity, ends, images on capable engines facing the right side.

@@ -144,3 +144,43 @@ fn parc_sheets_share_on_ramps_on_different_lanes() {
         "no two sheets inside one director on different lanes"
     );
 }
+
+/// A fork and a merge whose lanes have no nips (a sheet longer than them is
+/// gripped before and after): the planner times the gap at the merge's gate at the lanes' nominal speed
+/// (1000 m/s without nips: 20 µs for 20 mm), and so does the verifier. A
+/// second sheet entering the guarded half 0.2 ms after the first trail
+/// left it, plus the switch time, is not flagged; timed at 10 m/s, as the
+/// verifier once did, the gap (1 ms) made them overlap.
+#[test]
+fn a_gate_on_lanes_without_nips_is_checked_at_the_planned_gap() {
+    let e = Engine {
+        ink: Ink::Mono,
+        speed: 1.5,
+        image_ms: 1.0,
+        len: 300.0,
+    };
+    let mut path = branches(300.0, 300.0, &e, 300.0);
+    for id in ["fork", "join"] {
+        let m = path.module(id).expect("director");
+        for l in path.modules[m].lanes.clone() {
+            path.lanes[l].nips.clear();
+        }
+    }
+    let job = Job {
+        sheets: vec![(Ink::Mono, None)],
+        start_ms: 0.0,
+        spacing_ms: 0.0,
+    };
+    let mut r = requests(&[job.clone(), job], 0.3);
+    let first = alone(&path, &r[0], "b1");
+    let probe = alone(&path, &r[1], "a1");
+    let (t1, v1) = at_junction(&path, &first);
+    let (t2, _) = at_junction(&path, &probe);
+    let clear = t1 + (0.3 + 0.075) / v1 + 0.005 + 0.000_2;
+    r[1].release_ns = ((clear - t2).max(0.0) * 1e9) as u64 + probe.feed_ns;
+    let mut second = alone(&path, &r[1], "a1");
+    assert_eq!(second.feed_ns, r[1].release_ns, "fed at its release");
+    second.id = SheetId { job: 1, page: 0 };
+    let findings = verify(&path, &r, &[first, second], 0.02, false);
+    assert!(findings.is_empty(), "{findings:?}");
+}

@@ -220,6 +220,18 @@ impl PaperPath {
             _ => Junction::Within,
         }
     }
+
+    /// The speed at which gaps on `lane` are timed, m/s: its slowest nip's
+    /// `v_max` (a sheet coming to rest would otherwise make a gap last for
+    /// ever), clamped to `[0.05, 1000]` (a lane without nips: 1000).
+    pub fn nominal_speed(&self, lane: LaneIx) -> f64 {
+        self.lanes[lane]
+            .nips
+            .iter()
+            .map(|n| n.v_max)
+            .fold(f64::INFINITY, f64::min)
+            .clamp(0.05, 1e3)
+    }
 }
 
 /// Nanoseconds in a duration given in milliseconds (negative → 0).

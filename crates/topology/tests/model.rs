@@ -395,3 +395,21 @@ fn junctions_of_splits_merges_and_parallel_lanes() {
     // Lanes 0 and 2 run p2 → p3 both; lane 1 (p2 → q0) meets them at p2 only.
     assert_eq!(kinds, [Junction::Within, Junction::Entry, Junction::Within]);
 }
+
+#[test]
+fn nominal_speed_is_the_slowest_nip_or_a_thousand_without_nips() {
+    let mut spec = duplex_fixture();
+    let split = spec
+        .modules
+        .iter_mut()
+        .find(|m| m.id == "split")
+        .expect("split");
+    split.lanes[0].nips[0].v_max_mps = 0.7;
+    split.lanes[1].nips.clear();
+    let path = PaperPath::build(&spec).expect("valid without nips on a short lane");
+    let lanes = &path.modules[path.module("split").expect("split")].lanes;
+    assert_eq!(path.nominal_speed(lanes[0]), 0.7);
+    assert_eq!(path.nominal_speed(lanes[1]), 1e3);
+    let merge = &path.modules[path.module("merge").expect("merge")].lanes;
+    assert_eq!(path.nominal_speed(merge[0]), 1.5);
+}
