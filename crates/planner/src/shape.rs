@@ -255,7 +255,8 @@ fn legs(
             dwell_of(lane)
         };
         if path.lanes[lane].transit_ns.is_none()
-            && let Some(leg) = at.engine_leg(i, lane, length_m, dwell, dt_min, after_stop)?
+            && let Some(leg) =
+                at.engine_leg(i, lane, length_m, dwell, dt_min, after_stop, held_dwell)?
         {
             port_ns.push(port_ns[i] + leg.duration_ns);
             legs.push(leg);
@@ -337,9 +338,12 @@ impl Along<'_> {
     /// The leg `i` of a sheet partly in an engine (see [`mod@imaging`]), or
     /// `None` if no engine sets its speed. Both ends at one process speed:
     /// that speed throughout (an inverter's dwell there is the inverter's
-    /// own time). The trail leaving an engine inside it: the shortest CAIF
-    /// transfer that coasts until it has, longer by a dwell where the coast
-    /// still holds (else the dwell is the inverter's own time).
+    /// own time: the sheet cannot slow). The trail leaving an engine inside
+    /// it: the shortest CAIF transfer that coasts until it has, longer by a
+    /// dwell where the coast still holds; else `Err(Some(exit))`, so that
+    /// the sheet stops at the exit and spends the dwell there (only where
+    /// no stop is possible, `held_dwell`, is the dwell the inverter's own time).
+    #[allow(clippy::too_many_arguments)]
     fn engine_leg(
         &self,
         i: usize,
@@ -348,6 +352,7 @@ impl Along<'_> {
         dwell: f64,
         dt_min: f64,
         after_stop: bool,
+        held_dwell: bool,
     ) -> Result<Option<Leg>, Option<usize>> {
         let (v0, vf, limits) = (self.speeds[i], self.speeds[i + 1], self.grip[i]);
         let ns = |t: f64| ((t * 1e9).ceil() as u64).max(1);
@@ -362,6 +367,8 @@ impl Along<'_> {
                 let longer = t.max(dt_min + dwell);
                 if longer > t && coasts(v0, vf, length_m, d, longer, &limits) {
                     (ns(longer), 0)
+                } else if dwell_ns > 0 && !held_dwell {
+                    return Err(Some(i + 1));
                 } else {
                     (ns(t), dwell_ns)
                 }

@@ -90,20 +90,34 @@ fn plan_checked(
 }
 
 /// Turned over at the engines (front in the left column of engines, back
-/// in the right), duplex sheets need no return path: the engines bound the
-/// job (175 ppm, twice the return inverter's 88.3). A cycle of 4 sheets
-/// gives two to the mono pair and two to the colour pair (engine-1 and -4,
-/// 800 ms images): 149.7 ppm, 85.5 %.
+/// in the right), duplex sheets need no return path, whose one inverter
+/// would bound the job at 88.3 ppm. Each engine's inverting exit stops the
+/// sheet and holds it about 1.08 s (in at the process speed until the trail
+/// has left the engine, stop, dwell, out), so those exits bind: 111 ppm on
+/// 96 sheets (the engines' bound, 175 ppm, ignores them).
 #[test]
 fn a_duplex_job_is_turned_over_at_the_engines() {
     let (plans, findings, ppm, bound) = plan_job(vec![(Ink::Mono, Some(Ink::Mono)); 96]);
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    assert!(
-        ppm >= 0.8 * bound,
-        "{ppm:.1} ppm against a bound of {bound:.1}"
-    );
+    // Round the return path alone, its one inverter would bound the job.
     let path = parc();
+    let exits: Vec<usize> = (1..=4)
+        .map(|e| path.module(&format!("engine-{e}-to-hw2")).expect("fixture"))
+        .collect();
+    let eight = requests(
+        &[Job {
+            sheets: vec![(Ink::Mono, Some(Ink::Mono)); 8],
+            start_ms: 0.0,
+            spacing_ms: 100.0,
+        }],
+        0.2794,
+    );
+    let return_only = throughput_bound(&path, &eight, 0.02, &exits).sheets_per_min;
+    assert!(
+        ppm >= 1.2 * return_only,
+        "{ppm:.1} ppm; round the return path at most {return_only:.1} (bound {bound:.1})"
+    );
     let inverter = path.module("inverter").expect("fixture");
     let by_return = plans
         .iter()
@@ -138,7 +152,8 @@ fn mixed(n: usize) -> Vec<(Ink, Option<Ink>)> {
 }
 
 /// With the search off, the mixed job keeps the greedy placement's cycle
-/// (134 ppm, 67 % of the bound; with the search: 83 %, see below).
+/// (140 ppm on 240 sheets, 70 % of the bound; with the search: 73 %, see
+/// below).
 #[test]
 fn the_cycle_search_can_be_turned_off() {
     let cfg = PlannerConfig {
@@ -150,7 +165,7 @@ fn the_cycle_search_can_be_turned_off() {
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
     assert!(
-        ppm < 0.75 * bound,
+        ppm < 0.72 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}: the search ran"
     );
 }
@@ -160,10 +175,10 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     let (plans, findings, ppm, bound) = plan_job(mixed(96));
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // On its cycle the planner reaches 165.6 ppm on 240 such sheets (bound
-    // 200.4, the output's; 133.6 with the greedy placement alone).
+    // On its cycle the planner reaches 146.4 ppm on 240 such sheets (bound
+    // 200.4, the output's; 139.9 with the greedy placement alone).
     assert!(
-        ppm >= 0.80 * bound,
+        ppm >= 0.72 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }
@@ -309,12 +324,12 @@ fn a_passed_deadline_stops_the_cycle_search_and_plans_sheet_by_sheet() {
 
 #[test]
 fn a_replan_puts_the_rest_of_a_job_back_on_a_cycle() {
-    // Half-way through a duplex job on its cycle, a re-plan (nothing failed)
+    // Half-way through the mixed job on its cycle, a re-plan (nothing failed)
     // plans the sheets not yet fed again: on a new cycle, anchored after the
     // sheets in flight, and sooner done than sheet by sheet.
     let path = parc();
     let job = Job {
-        sheets: vec![(Ink::Mono, Some(Ink::Mono)); 48],
+        sheets: mixed(48),
         start_ms: 0.0,
         spacing_ms: 100.0,
     };
@@ -331,7 +346,13 @@ fn a_replan_puts_the_rest_of_a_job_back_on_a_cycle() {
         planner.set_cycles(cycles);
         let report = planner.replan(now, &[]);
         assert!(report.unserved.is_empty(), "{:?}", report.unserved);
-        assert_eq!(report.replanned.len(), 24);
+        // Every sheet not fed yet, unless a later page is fed already.
+        let unfed = |p: &SheetPlan| p.feed_ns > now;
+        let expected = (0..before.len())
+            .filter(|&k| before[k..].iter().all(unfed))
+            .count();
+        assert!(expected >= 12, "{expected}");
+        assert_eq!(report.replanned.len(), expected);
         if cycles {
             assert_eq!(planner.cycles().len(), 1, "the re-plan found a cycle");
         }

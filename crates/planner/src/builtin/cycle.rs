@@ -149,8 +149,8 @@ impl BuiltinPlanner<'_> {
         // longer route (a duplex sheet round the return path when the
         // engines can turn it over) holds far more of the printer for the
         // same sheet, yet, fed early, it often finishes first and the
-        // earliest-finishing fits take it (on the mixed job 2.898 s
-        // without them, 3.210 s with).
+        // earliest-finishing fits take it (on the mixed job 3.281 s
+        // without them, 3.329 s with).
         let cands: Vec<Vec<Arc<Candidate>>> = slots
             .iter()
             .map(|r| {

@@ -13,8 +13,10 @@ pub const MODULE_MM: f64 = 140.0;
 /// shortest sheet, so a sheet is always held by a nip).
 pub const MAX_NIP_GAP_MM: f64 = 100.0;
 
-/// Lanes up to this length get two nips, longer ones three, mm.
+/// Lanes up to this length get two nips, mm.
 const TWO_NIP_MAX_MM: f64 = 200.0;
+/// Longest lane with three nips, mm (two modules); four beyond.
+const THREE_NIP_MAX_MM: f64 = 280.0;
 
 /// Time a director needs to switch between two sheets, ms (our choice).
 pub const DIRECTOR_SWITCH_MS: f64 = 20.0;
@@ -52,7 +54,13 @@ pub const ENGINE_NIPS: NipLimits = NipLimits {
 /// from the entry, so nips of consecutive lanes are also about one spacing
 /// apart. Positions are rounded to 0.1 mm.
 pub fn nips(len: f64, limits: NipLimits) -> Vec<NipSpec> {
-    let n = if len <= TWO_NIP_MAX_MM { 2 } else { 3 };
+    let n = if len <= TWO_NIP_MAX_MM {
+        2
+    } else if len <= THREE_NIP_MAX_MM {
+        3
+    } else {
+        4
+    };
     (0..n)
         .map(|i| NipSpec {
             at_mm: round1((i as f64 + 0.5) * len / n as f64),

@@ -22,9 +22,12 @@ pub const PROCESS_SPEED_MPS: f64 = 0.5;
 pub const MONO_IMAGE_MS: f64 = 600.0;
 /// Shortest time between two images of a colour engine, ms (our choice).
 pub const COLOUR_IMAGE_MS: f64 = 800.0;
-/// Length of the inverter's lane, mm (two modules; our choice).
+/// Length of the return path's inverter, mm (two modules; our choice).
 pub const INVERTER_MM: f64 = 2.0 * MODULE_MM;
-/// Extra stop of a sheet in the inverter, ms (our choice).
+/// Length of an engine's inverting exit, mm: longer than an A4 sheet
+/// (our choice; a pocket beside the 210 mm vertical run).
+pub const ENGINE_INVERTER_MM: f64 = 300.0;
+/// Extra stop of a sheet in every inverter, ms (our choice).
 pub const INVERTER_DWELL_MS: f64 = 100.0;
 
 const L: f64 = MODULE_MM;
@@ -220,13 +223,41 @@ fn engine(m: &mut Modules, e: usize, ink: Ink, a: usize, k: usize) {
             let inverter = ModuleKind::Inverter {
                 dwell_ms: INVERTER_DWELL_MS,
             };
-            let lanes = segments.into_iter().map(|g| tl(&from, &into, g)).collect();
+            let (y0, y1) = if k == 2 {
+                (y + R, top)
+            } else {
+                (y - R, bottom)
+            };
+            let lanes = vec![tl(&from, &into, pocket(xout + R, y0, y1))];
             m.push(&exit_id, inverter, Some(&group), lanes);
         } else {
             m.chain(&exit_id, &group, &from, &into, segments, TRANSPORT_NIPS);
         }
     }
 }
+
+/// An engine's inverting exit from `(x, y0)` to `(x, y1)`: a pocket that
+/// bends right, [`ENGINE_INVERTER_MM`] long, so that it holds the longest
+/// sheet (A4, 297 mm) wholly while turning it over.
+/// It leaves and ends vertically (no kink at its ports): straight
+/// [`POCKET_STUB_MM`] at each end, a V between.
+fn pocket(x: f64, y0: f64, y1: f64) -> Geometry {
+    let dir = (y1 - y0).signum();
+    let (a, b) = (y0 + dir * POCKET_STUB_MM, y1 - dir * POCKET_STUB_MM);
+    let half = (b - a).abs() / 2.0;
+    let leg = (ENGINE_INVERTER_MM - 2.0 * POCKET_STUB_MM) / 2.0;
+    let side = (leg * leg - half * half).sqrt();
+    Geometry::Polyline(vec![
+        (x, y0),
+        (x, a),
+        (x + side, (a + b) / 2.0),
+        (x, b),
+        (x, y1),
+    ])
+}
+
+/// Straight run at each end of an engine's inverting pocket, mm.
+const POCKET_STUB_MM: f64 = 20.0;
 
 /// The crossover of column `c`: down from highway-1 to highway-3 or up from
 /// highway-3 to highway-1, four connector modules on each side of
@@ -428,9 +459,9 @@ pub(super) fn header() -> Vec<String> {
         ),
         "  from and returning to both neighbouring highways; the exit towards highway-2".into(),
         format!(
-            "  is an inverter (dwell {INVERTER_DWELL_MS} ms; PARC's MergeInvert of etipp-4engine), the"
+            "  is an inverter ({ENGINE_INVERTER_MM} mm pocket, dwell {INVERTER_DWELL_MS} ms; PARC's MergeInvert"
         ),
-        "  other a plain nip module.".into(),
+        "  of etipp-4engine), the other a plain nip module.".into(),
         format!("- engines: imaging path {ENGINE_MM} mm, process speed {PROCESS_SPEED_MPS} m/s,"),
         format!("  image time {MONO_IMAGE_MS} ms (mono) and {COLOUR_IMAGE_MS} ms (colour)."),
         format!(
@@ -448,7 +479,7 @@ pub(super) fn header() -> Vec<String> {
             INVERTER_COL,
             INVERTER_COL + 1
         ),
-        "- nips: 2 per lane up to 200 mm, 3 beyond, evenly spaced (spacing = length / n,".into(),
+        "- nips: 2 per lane up to 200 mm, 3 up to 280, 4 beyond, evenly spaced (spacing = length / n,".into(),
         format!(
             "  first at half a spacing): at most {:.1} mm between nips along any path.",
             max_nip_gap(&hypermodular())

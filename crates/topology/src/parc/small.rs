@@ -164,7 +164,7 @@ pub(super) fn header(name: &str) -> Vec<String> {
         ));
     }
     h.push(
-        "- nips: 2 per lane up to 200 mm, 3 beyond, evenly spaced (first at half a spacing)."
+        "- nips: 2 per lane up to 200 mm, 3 up to 280, 4 beyond, evenly spaced (first at half a spacing)."
             .into(),
     );
     h.push(

@@ -101,7 +101,7 @@ fn check_structure(spec: &FixtureSpec) {
             let len = length(l.path.as_ref().unwrap());
             assert!(l.length_mm.is_none());
             assert!(
-                (2..=3).contains(&l.nips.len()),
+                (2..=4).contains(&l.nips.len()),
                 "{}: {} nips",
                 m.id,
                 l.nips.len()

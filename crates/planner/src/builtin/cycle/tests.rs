@@ -46,14 +46,11 @@ fn a_cycle_started_mid_job_keeps_every_later_sheet_on_its_grid() {
     }
 }
 
-/// Four mono duplex sheets, each imaged twice by one pair of engines (front
-/// in the left column, turned over at the exit, back in the right): the
-/// colour pair (800 ms images) takes at least one of them in 4 · 0.6 s,
-/// two in 2 · 0.8 s, so no 4-sheet cycle is shorter than 1.6 s (the LP
-/// bound, 1.371 s, splits sheets 4 : 3). At the first of the 1 % steps over
-/// the bound from 1.6 s on, the greedy placement meets the gates an earlier
-/// slot took; the depth-first search backtracks and places all four,
-/// without collisions with themselves or their copies.
+/// Four mono duplex sheets on the 64 fastest candidates of each slot: at
+/// the shortest of the 1 % steps over the bound at which the depth-first
+/// search places them, the greedy placement (each slot at its earliest
+/// fit) meets the gates or engines an earlier slot took and fails; the
+/// search's cycle collides neither with itself nor with its copies.
 #[test]
 fn the_search_places_a_duplex_cycle_where_the_greedy_cannot() {
     let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
@@ -69,11 +66,11 @@ fn the_search_places_a_duplex_cycle_where_the_greedy_cannot() {
         .collect();
     let bound = crate::bound::throughput_bound(&path, &reqs, 0.02, &[]);
     let t_bound = (4.0 * 60e9 / bound.sheets_per_min) as u64;
-    let period = (0..)
-        .map(|k| t_bound + t_bound * k / 100)
-        .find(|&t| t >= 1_600_000_000)
-        .expect("a step");
     let deadline = super::Deadline::start(None);
+    let period = (0..=super::STEPS)
+        .map(|k| t_bound + t_bound * k / 100)
+        .find(|&t| planner.search_cycle(&cands, t, deadline).is_some())
+        .expect("the search places a cycle");
     assert!(planner.place_cycle(&cands, period, deadline).is_none());
     let cycle = planner
         .search_cycle(&cands, period, deadline)
