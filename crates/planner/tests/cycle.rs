@@ -447,3 +447,39 @@ fn a_replan_loses_an_unfed_page_whose_later_page_is_fed_and_frees_the_output() {
         "the output is held for a lost page"
     );
 }
+
+/// Turning a sheet over costs it time: through an engine's inverting exit
+/// (300 mm, longer than A4) every sheet comes to rest at the exit, wholly
+/// inside, and spends the dwell there; none passes at speed.
+#[test]
+fn a_sheet_stops_in_an_engines_inverter() {
+    let (plans, findings, _, _) = plan_job(vec![(Ink::Mono, Some(Ink::Mono)); 16]);
+    assert!(findings.is_empty(), "{findings:?}");
+    let path = parc();
+    let mut seen = 0;
+    for p in &plans {
+        for (i, &l) in p.route.lanes.iter().enumerate() {
+            let m = path.lanes[l].module;
+            let topology::ModuleKind::Inverter { dwell_ms } = path.modules[m].kind else {
+                continue;
+            };
+            if !path.modules[m].id.starts_with("engine-") {
+                continue;
+            }
+            seen += 1;
+            assert!(path.lanes[l].length_m > 0.297, "{}", path.modules[m].id);
+            let (exit, next) = (&p.waypoints[i + 1], &p.waypoints[i + 2]);
+            assert_eq!(exit.v, 0.0, "{} passed at speed", path.modules[m].id);
+            // From rest, out over the next lane: at least the dwell longer
+            // than the fastest start from rest (a_max 10 m/s², v_max 1.5).
+            let out = (next.t_ns - exit.t_ns) as f64 * 1e-9;
+            let ds = next.s_m - exit.s_m;
+            let quickest = (2.0 * ds / 10.0).sqrt().max(ds / 1.5);
+            assert!(
+                out >= quickest + dwell_ms * 1e-3 - 1e-6,
+                "{out} s out of the inverter"
+            );
+        }
+    }
+    assert!(seen >= plans.len(), "{seen} passes");
+}
