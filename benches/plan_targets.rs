@@ -60,8 +60,9 @@ fn main() {
             ppm[0] / ppm[1].max(1e-9)
         );
     }
-    // The same jobs turned over only on the return path (the engines'
-    // inverting exits failed): what the fixture's one inverter allowed.
+    // The same jobs turned over only on the return path: the engines'
+    // inverting exits failed, which also takes one exit from each engine
+    // (so not the fixture before them, where those exits were plain nips).
     for (name, sheets) in &MIXES[..2] {
         let mut sets: Vec<&str> = sheets.iter().copied().collect();
         sets.push(RETURN_ONLY);

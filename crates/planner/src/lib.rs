@@ -99,7 +99,8 @@
 //!
 //! No resource is double-booked and every transfer is feasible by
 //! construction; [`verify`] checks both independently. The shape leaves no
-//! slack inside lanes: a sheet waits in its feeder and, on a duplex route,
+//! slack inside lanes: a sheet waits in its feeder and, on a duplex route
+//! through an inverter that a plain nip module follows (PARC's return path),
 //! at one rest ([`shape::Rest`]): stopped inside the inverter (which stays
 //! held) or after it, one module before the director that merges it back
 //! into traffic (only the nips gripping it are held), so that its second

@@ -155,6 +155,7 @@ impl BuiltinPlanner<'_> {
             .iter()
             .map(|r| {
                 let all = self.candidates(r, output);
+                // No candidate at all: the slot stays empty (no cycle).
                 let fastest = all.iter().map(|c| c.tray_ns).min().unwrap_or(0);
                 all.into_iter()
                     .filter(|c| c.tray_ns <= fastest.saturating_mul(LONGEST.0) / LONGEST.1)
