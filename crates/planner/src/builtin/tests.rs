@@ -102,3 +102,44 @@ fn a_hold_starting_at_a_rest_spans_the_wait() {
     }
     assert!(seen > 0, "no candidate rests where a hold starts");
 }
+
+/// A duplex sheet printed on its front by engine-1 and its back by engine-2
+/// leaves engine-1 fastest through its inverting exit; the other ways out
+/// include its plain exit (the sheet then turned over on the return path),
+/// so a cycle may leave that inverter to another sheet.
+#[test]
+fn an_engine_is_also_left_past_its_inverting_exit() {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let ix = |id: &str| path.modules.iter().position(|m| m.id == id).expect(id);
+    let mark = |side| Mark {
+        side,
+        ink: Ink::Mono,
+    };
+    let r = SheetRequest {
+        id: SheetId { job: 0, page: 0 },
+        marks: vec![mark(Side::Front), mark(Side::Back)],
+        feeder: Some(ix("feeder-1")),
+        output: Some(ix("output-1")),
+        release_ns: 0,
+        length_m: 0.2794,
+        job_sheets: 1,
+    };
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let (e1, e2) = (ix("engine-1"), ix("engine-2"));
+    let mine: Vec<_> = planner
+        .candidates(&r, ix("output-1"))
+        .into_iter()
+        .filter(|c| c.engines == [e1, e2])
+        .collect();
+    let exit = |c: &super::Candidate| path.lanes[c.route.lanes[c.route.marks[0].0 + 2]].module;
+    assert_eq!(
+        exit(&mine[0]),
+        ix("engine-1-to-hw2"),
+        "fastest: turned over"
+    );
+    assert!(
+        mine.iter().any(|c| exit(c) == ix("engine-1-to-hw1")),
+        "no way out past the inverter"
+    );
+}
