@@ -376,20 +376,9 @@ fn a_replan_loses_an_unfed_page_whose_later_page_is_fed_and_frees_the_output() {
     // simplex pages ahead of it. Its engine fails between the two feeds:
     // the earlier page cannot be planned again in page order, so it is
     // reported unserved, and the job's output is not held for it.
-    use Ink::{Colour as C, Mono as M};
-    let pattern = [
-        (M, None),
-        (C, None),
-        (M, Some(M)),
-        (C, Some(M)),
-        (M, None),
-        (C, Some(C)),
-        (M, None),
-        (M, Some(C)),
-    ];
     let path = parc();
     let job = Job {
-        sheets: pattern.iter().copied().cycle().take(32).collect(),
+        sheets: mixed(32),
         start_ms: 0.0,
         spacing_ms: 100.0,
     };

@@ -126,6 +126,11 @@ fn duplex_fixture() -> FixtureSpec {
     ])
 }
 
+/// The module `id` of `spec`, to change it.
+fn module_mut<'a>(spec: &'a mut FixtureSpec, id: &str) -> &'a mut ModuleSpec {
+    spec.modules.iter_mut().find(|m| m.id == id).expect(id)
+}
+
 fn errors(spec: &FixtureSpec) -> Vec<TopologyError> {
     PaperPath::build(spec).expect_err("invalid").0
 }
@@ -378,11 +383,7 @@ fn junctions_of_splits_merges_and_parallel_lanes() {
         assert_eq!(path.junction(l), Junction::Exit);
     }
     let mut spec = duplex_fixture();
-    let split = spec
-        .modules
-        .iter_mut()
-        .find(|m| m.id == "split")
-        .expect("split");
+    let split = module_mut(&mut spec, "split");
     let twin = split.lanes[0].clone();
     split.lanes.push(twin);
     let path = PaperPath::build(&spec).expect("valid with a twin lane");
@@ -399,11 +400,7 @@ fn junctions_of_splits_merges_and_parallel_lanes() {
 #[test]
 fn nominal_speed_is_the_slowest_nip_or_a_thousand_without_nips() {
     let mut spec = duplex_fixture();
-    let split = spec
-        .modules
-        .iter_mut()
-        .find(|m| m.id == "split")
-        .expect("split");
+    let split = module_mut(&mut spec, "split");
     split.lanes[0].nips[0].v_max_mps = 0.7;
     split.lanes[1].nips.clear();
     let path = PaperPath::build(&spec).expect("valid without nips on a short lane");

@@ -68,21 +68,8 @@ fn a_hold_starting_at_a_rest_spans_the_wait() {
         .expect("the module after the inverter");
     after.lanes[0].nips[0].at_mm = 0.0;
     let path = PaperPath::build(&spec).expect("valid fixture");
-    let ix = |id: &str| path.modules.iter().position(|m| m.id == id).expect(id);
-    let output = ix("output-1");
-    let mark = |side| Mark {
-        side,
-        ink: Ink::Mono,
-    };
-    let r = SheetRequest {
-        id: SheetId { job: 0, page: 0 },
-        marks: vec![mark(Side::Front), mark(Side::Back)],
-        feeder: Some(ix("feeder-1")),
-        output: Some(output),
-        release_ns: 0,
-        length_m: 0.2794,
-        job_sheets: 1,
-    };
+    let output = ix(&path, "output-1");
+    let r = mono_duplex(&path);
     let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
     let mut seen = 0;
     for c in planner.candidates(&r, output) {
@@ -111,35 +98,45 @@ fn a_hold_starting_at_a_rest_spans_the_wait() {
 fn an_engine_is_also_left_past_its_inverting_exit() {
     let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
     let path = PaperPath::build(&spec).expect("valid fixture");
-    let ix = |id: &str| path.modules.iter().position(|m| m.id == id).expect(id);
-    let mark = |side| Mark {
-        side,
-        ink: Ink::Mono,
-    };
-    let r = SheetRequest {
-        id: SheetId { job: 0, page: 0 },
-        marks: vec![mark(Side::Front), mark(Side::Back)],
-        feeder: Some(ix("feeder-1")),
-        output: Some(ix("output-1")),
-        release_ns: 0,
-        length_m: 0.2794,
-        job_sheets: 1,
-    };
+    let at = |id: &str| ix(&path, id);
+    let r = mono_duplex(&path);
     let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
-    let (e1, e2) = (ix("engine-1"), ix("engine-2"));
+    let (e1, e2) = (at("engine-1"), at("engine-2"));
     let mine: Vec<_> = planner
-        .candidates(&r, ix("output-1"))
+        .candidates(&r, at("output-1"))
         .into_iter()
         .filter(|c| c.engines == [e1, e2])
         .collect();
     let exit = |c: &super::Candidate| path.lanes[c.route.lanes[c.route.marks[0].0 + 2]].module;
     assert_eq!(
         exit(&mine[0]),
-        ix("engine-1-to-hw2"),
+        at("engine-1-to-hw2"),
         "fastest: turned over"
     );
     assert!(
-        mine.iter().any(|c| exit(c) == ix("engine-1-to-hw1")),
+        mine.iter().any(|c| exit(c) == at("engine-1-to-hw1")),
         "no way out past the inverter"
     );
+}
+
+/// The module `id` of `path`.
+fn ix(path: &PaperPath, id: &str) -> usize {
+    path.module(id).expect(id)
+}
+
+/// One mono duplex Letter sheet from feeder-1 to output-1, released at 0.
+fn mono_duplex(path: &PaperPath) -> SheetRequest {
+    let mark = |side| Mark {
+        side,
+        ink: Ink::Mono,
+    };
+    SheetRequest {
+        id: SheetId { job: 0, page: 0 },
+        marks: vec![mark(Side::Front), mark(Side::Back)],
+        feeder: Some(ix(path, "feeder-1")),
+        output: Some(ix(path, "output-1")),
+        release_ns: 0,
+        length_m: 0.2794,
+        job_sheets: 1,
+    }
 }
