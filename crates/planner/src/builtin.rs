@@ -40,10 +40,12 @@ struct Candidate {
     /// a colour engine): they spend the scarcer capability, so among plans
     /// that complete at the same time the planner takes the one with fewer.
     waste: u32,
-    /// A route into or out of an engine by its other ramp
-    /// ([`BuiltinPlanner::side_variants`]): for cycles only (sheet by sheet,
-    /// the fastest route per assignment is what the budget should go to).
-    side: bool,
+    /// For cycles only: a route into or out of an engine by its other ramp
+    /// ([`BuiltinPlanner::side_variants`]), or a rest after the last image
+    /// ([`crate::shape::Rest::Tail`]). Sheet by sheet, the fastest route per
+    /// assignment is what the budget should go to, and a sheet planned
+    /// alone gains nothing by waiting before the tray.
+    cycle_only: bool,
 }
 
 type Key = (Vec<(bool, bool)>, Option<ModuleIx>, ModuleIx, u64);

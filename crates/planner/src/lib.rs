@@ -66,8 +66,10 @@
 //!    of `p`) in a modulo reservation table, each slot at its earliest fit
 //!    between its neighbours' tray times and never meeting its own copies one
 //!    period on; the period starts at the throughput bound's and grows by 1 %
-//!    steps until the placement succeeds. Then a depth-first search tries
-//!    shorter periods, downwards from that one while they place: it keeps
+//!    steps (4 % while the search below is on) until the placement
+//!    succeeds. Then a depth-first search tries shorter periods, downwards
+//!    from that one while they place (one step first, then 8 at a time,
+//!    halved at each period that does not place): it keeps
 //!    the slot orders and exit windows but backtracks over each slot's four
 //!    earliest-finishing candidates, within a fixed count of slot visits
 //!    (`PlannerConfig::cycle_search`, scenario `planner.cycle_search`; 0
@@ -99,13 +101,19 @@
 //!
 //! No resource is double-booked and every transfer is feasible by
 //! construction; [`verify`] checks both independently. The shape leaves no
-//! slack inside lanes: a sheet waits in its feeder and, on a duplex route
-//! through an inverter that a plain nip module follows (PARC's return path),
-//! at one rest ([`shape::Rest`]): stopped inside the inverter (which stays
-//! held) or after it, one module before the director that merges it back
-//! into traffic (only the nips gripping it are held), so that its second
-//! pass can be placed apart from its first. Each way (never resting, each
-//! rest) is its own candidate. Among candidates that complete at the same
+//! slack inside lanes: a sheet waits in its feeder and at most at one rest
+//! ([`shape::Rest`]). On a duplex route through an inverter that a plain
+//! nip module follows (PARC's return path) it may stop inside the inverter
+//! (which stays held) or after it, one module before the director that
+//! merges it back into traffic (only the nips gripping it are held), so
+//! that its second pass can be placed apart from its first. On a cycle it
+//! may also wait after its last image, at the first port where it lies
+//! wholly on plain nip modules: sheets imaged last on different engines
+//! reach the tray after different times, and with rigid routes an engine's
+//! sheets could not be spaced at its image time while the tray takes them
+//! in page order at the output's pace (mixed job: 146.4 ppm without these
+//! rests, 162.8 with). Each way (never resting, each rest) is its own
+//! candidate. Among candidates that complete at the same
 //! time the planner takes the one that makes fewer mono images on colour
 //! engines (colour capacity is the scarcer). This keeps planning fast and
 //! the plans simple, at a cost in throughput on congested paths: on the

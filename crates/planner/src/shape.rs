@@ -13,10 +13,13 @@
 //! trail has left the engine).
 
 mod imaging;
+mod rest;
 
 use crate::request::LawChoice;
 use control::{Law, Limits, Transfer, Waypoint};
 use imaging::{Imaging, coast_duration, coasts, imaging, speed_profile};
+pub use rest::Rest;
+use rest::rest_ports;
 use topology::{ModuleKind, PaperPath, Route};
 
 /// One lane crossing of the lead edge.
@@ -78,7 +81,7 @@ impl Shape {
         let Some(Imaging { fixed, .. }) = imaging(path, route, &port_m, sheet_m) else {
             return Vec::new();
         };
-        [Rest::Inverter, Rest::Rejoin]
+        [Rest::Inverter, Rest::Rejoin, Rest::Tail]
             .into_iter()
             .filter(|&r| !rest_ports(path, route, sheet_m, &fixed, r).is_empty())
             .collect()
@@ -510,60 +513,4 @@ fn gripping_limits(
             Limits { a_max: a, v_max: v }
         })
         .collect()
-}
-
-/// Where a sheet may rest, waiting for as long as the schedule needs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Rest {
-    /// Wholly inside each inverter it crosses, lead at the inverter's exit
-    /// (the inverter stays held while the sheet waits).
-    Inverter,
-    /// After an inverter, one module before the first director that merges
-    /// it back into traffic, on plain nip modules (the inverter is free
-    /// again; only the nips gripping the resting sheet are held).
-    Rejoin,
-}
-
-/// Ports where the sheet rests for `rest`; never where a process speed is
-/// imposed or a lane has a fixed (imported) transit time.
-fn rest_ports(
-    path: &PaperPath,
-    route: &Route,
-    sheet_m: f64,
-    fixed: &[Option<f64>],
-    rest: Rest,
-) -> Vec<usize> {
-    let kind = |i: usize| &path.modules[path.lanes[route.lanes[i]].module].kind;
-    let free = |i: usize| fixed[i].is_none() && path.lanes[route.lanes[i]].transit_ns.is_none();
-    let n = route.lanes.len();
-    let inverters = (0..n).filter(|&i| {
-        matches!(kind(i), ModuleKind::Inverter { .. })
-            && path.lanes[route.lanes[i]].length_m >= sheet_m
-            && i + 1 < n
-            && free(i + 1)
-    });
-    match rest {
-        // Never with the lead at the entry of a module held as a whole (a
-        // director right after the inverter): it would be held, and its
-        // other lanes blocked, for the whole wait (a hold starting at a
-        // rest's port spans the wait, as the verifier counts it).
-        Rest::Inverter => inverters
-            .filter(|&i| matches!(kind(i + 1), ModuleKind::Nip))
-            .map(|i| i + 1)
-            .collect(),
-        Rest::Rejoin => inverters
-            .filter_map(|i| {
-                // The first director after the inverter; the sheet rests
-                // one lane before it (so it is wholly out of the director),
-                // on plain nip lanes holding at least a sheet length.
-                let d = (i + 1..n).find(|&j| !matches!(kind(j), ModuleKind::Nip))?;
-                let rest = d.checked_sub(1).filter(|&r| r > i + 1)?;
-                let held: f64 = (i + 1..rest)
-                    .map(|j| path.lanes[route.lanes[j]].length_m)
-                    .sum();
-                let director = matches!(kind(d), ModuleKind::Director { .. });
-                (director && held >= sheet_m && free(rest) && free(rest - 1)).then_some(rest)
-            })
-            .collect(),
-    }
 }

@@ -152,7 +152,7 @@ fn mixed(n: usize) -> Vec<(Ink, Option<Ink>)> {
 }
 
 /// With the search off, the mixed job keeps the greedy placement's cycle
-/// (140 ppm on 240 sheets, 70 % of the bound; with the search: 73 %, see
+/// (132 ppm on 240 sheets, 66 % of the bound; with the search: 81 %, see
 /// below).
 #[test]
 fn the_cycle_search_can_be_turned_off() {
@@ -175,10 +175,11 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     let (plans, findings, ppm, bound) = plan_job(mixed(96));
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // On its cycle the planner reaches 146.4 ppm on 240 such sheets (bound
-    // 200.4, the output's; 139.9 with the greedy placement alone).
+    // On its cycle the planner reaches 162.8 ppm on 240 such sheets (bound
+    // 200.4, the output's; 131.8 with the greedy placement alone, 146.4
+    // without the rests after the last image).
     assert!(
-        ppm >= 0.72 * bound,
+        ppm >= 0.78 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }
@@ -252,11 +253,12 @@ fn jobs_one_after_another_keep_their_order_on_cycles() {
 
 #[test]
 fn a_job_goes_on_a_cycle_once_it_has_the_printer_to_itself() {
-    // Job 1 (colour simplex) is released while job 0 (duplex) starts: job 0
-    // is planned sheet by sheet until job 1 is planned, then on a cycle.
+    // Job 1 (colour simplex) is released while job 0 (the mixed job) starts:
+    // job 0 is planned sheet by sheet until job 1 is planned, then on a
+    // cycle (162 ppm against 116 sheet by sheet, over the second half).
     let path = parc();
-    let duplex = Job {
-        sheets: vec![(Ink::Mono, Some(Ink::Mono)); 64],
+    let long = Job {
+        sheets: mixed(64),
         start_ms: 0.0,
         spacing_ms: 100.0,
     };
@@ -265,15 +267,15 @@ fn a_job_goes_on_a_cycle_once_it_has_the_printer_to_itself() {
         start_ms: 200.0,
         spacing_ms: 100.0,
     };
-    let reqs = requests(&[duplex, simplex], 0.2794);
+    let reqs = requests(&[long, simplex], 0.2794);
     let run = |cycles: bool| {
         let cfg = PlannerConfig {
             cycles,
             ..PlannerConfig::default()
         };
         let (plans, cycles) = plan_checked(&path, &reqs, &cfg);
-        let duplex: Vec<SheetPlan> = plans.iter().filter(|p| p.id.job == 0).cloned().collect();
-        (cycles, steady_ppm(&duplex))
+        let mixed: Vec<SheetPlan> = plans.iter().filter(|p| p.id.job == 0).cloned().collect();
+        (cycles, steady_ppm(&mixed))
     };
     let (cycles, on_cycle) = run(true);
     assert_eq!(cycles.iter().map(|c| c.0).collect::<Vec<_>>(), [0]);
@@ -471,4 +473,46 @@ fn a_sheet_stops_in_an_engines_inverter() {
         }
     }
     assert!(seen >= plans.len(), "{seen} passes");
+}
+
+/// Sheets whose last images are made on different engines reach the
+/// output after different times; to leave in page order at the output's
+/// pace, some wait after their last image, at rest wholly on plain nip
+/// modules (a highway or a connector, never an engine, inverter or gate):
+/// on the mixed job's cycle, at least one sheet a cycle.
+#[test]
+fn a_sheet_waits_after_its_last_image_to_leave_in_page_order() {
+    let (plans, findings, _, _) = plan_job(mixed(96));
+    assert!(findings.is_empty(), "{findings:?}");
+    let path = parc();
+    let kind = |l: usize| &path.modules[path.lanes[l].module].kind;
+    let mut waits = 0;
+    for p in &plans {
+        let lanes = &p.route.lanes;
+        let engine = |&l: &usize| matches!(kind(l), topology::ModuleKind::MarkingEngine { .. });
+        let last = lanes.iter().rposition(engine).expect("an engine");
+        for j in last + 1..lanes.len() {
+            let (at, next) = (&p.waypoints[j], &p.waypoints[j + 1]);
+            // The lanes under the sheet: every one ending past its trail.
+            let trail = at.s_m - 0.2794;
+            let under = (0..j).filter(|&i| p.waypoints[i + 1].s_m > trail + 1e-9);
+            if at.v != 0.0
+                || !under
+                    .into_iter()
+                    .all(|i| matches!(kind(lanes[i]), topology::ModuleKind::Nip))
+            {
+                continue;
+            }
+            let out = (next.t_ns - at.t_ns) as f64 * 1e-9;
+            let ds = next.s_m - at.s_m;
+            let quickest = (2.0 * ds / 10.0).sqrt().max(ds / 1.5);
+            if out > quickest + 1e-3 {
+                waits += 1;
+            }
+        }
+    }
+    assert!(
+        waits >= plans.len() / 8,
+        "{waits} waits after the last image"
+    );
 }

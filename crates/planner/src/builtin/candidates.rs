@@ -5,7 +5,7 @@
 use super::{BuiltinPlanner, Candidate, Key, split_segments};
 use crate::request::SheetRequest;
 use crate::reserve::Resource;
-use crate::shape::Shape;
+use crate::shape::{Rest, Shape};
 use std::sync::Arc;
 use topology::{Ink, Mark, ModuleIx, ModuleKind, Route, RouteRequest};
 
@@ -15,12 +15,12 @@ impl BuiltinPlanner<'_> {
         self.candidates_with(r, output, true)
     }
 
-    /// [`Self::candidates`], without the side variants unless `sides`.
+    /// [`Self::candidates`], without those for cycles only unless `cycles`.
     pub(super) fn candidates_with(
         &mut self,
         r: &SheetRequest,
         output: ModuleIx,
-        sides: bool,
+        cycles: bool,
     ) -> Vec<Arc<Candidate>> {
         let key_marks: Vec<(bool, bool)> = r
             .marks
@@ -46,7 +46,7 @@ impl BuiltinPlanner<'_> {
             out.extend(
                 self.cache[&key]
                     .iter()
-                    .filter(|c| sides || !c.side)
+                    .filter(|c| cycles || !c.cycle_only)
                     .cloned(),
             );
         }
@@ -164,7 +164,7 @@ impl BuiltinPlanner<'_> {
                         hold_segs: Vec::new(),
                         tray_ns,
                         waste,
-                        side,
+                        cycle_only: side || rest == Some(Rest::Tail),
                     }));
                 }
             }

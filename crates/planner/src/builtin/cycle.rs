@@ -5,8 +5,8 @@
 //! of `m` consecutive sheets and their feed offsets, such that the cycle
 //! repeated every `T` collides neither with itself nor with its own copies,
 //! and its sheets leave in page order, cycle after cycle. `T` starts at the
-//! throughput bound's period of `m` sheets and grows (1 % steps, to 64 %
-//! over it) until a greedy placement of the slots in a modulo reservation
+//! throughput bound's period of `m` sheets and grows (1 % steps, or 4 %
+//! before the search, to 64 % over it) until a greedy placement of the slots in a modulo reservation
 //! table succeeds, from any slot in page order or the slowest kinds first. The grid is anchored so
 //! that no sheet of the first cycle is due before its release, nor the first
 //! sheet at the tray before the sheets already planned to its output, nor
@@ -167,26 +167,31 @@ impl BuiltinPlanner<'_> {
             return None;
         }
         // The first period that places greedily, in 1 % steps over the
-        // bound: every step, since placement is not monotone in the period
-        // (a coarser scan refined below its first success missed periods 3 %
-        // shorter). Past the deadline no further placement is tried.
+        // bound: every step when it is the result (search off), since
+        // placement is not monotone in the period (a coarser scan refined
+        // below its first success missed periods 3 % shorter); every 4th
+        // when the search below refines it. Past the deadline no further
+        // placement is tried.
         let at = |k: u64| t_bound + t_bound * k / 100;
-        let greedy =
-            (0..=STEPS).find_map(|k| Some((k, self.place_cycle(&cands, at(k), deadline)?)));
+        let step = if self.config.cycle_search > 0 { 4 } else { 1 };
+        let greedy = (0..=STEPS)
+            .step_by(step)
+            .find_map(|k| Some((k, self.place_cycle(&cands, at(k), deadline)?)));
         // Then the depth-first search, downwards from just below it.
         let top = greedy.as_ref().map_or(STEPS + 1, |(k, _)| *k);
         let mut best = greedy.map(|(_, c)| c);
-        let mut misses = 0;
-        for k in (0..top).rev() {
-            if misses == search::MISSES || deadline.passed() || self.config.cycle_search == 0 {
-                break;
-            }
-            match self.search_cycle(&cands, at(k), deadline) {
+        // One step below it first: if that does not place, the search
+        // ends. Then strides of [`search::STRIDE`] steps while periods
+        // place, halved at each that does not, down to one step.
+        let (mut k, mut stride) = (top, 1);
+        while stride > 0 && k > 0 && !deadline.passed() && self.config.cycle_search > 0 {
+            let next = k.saturating_sub(stride);
+            match self.search_cycle(&cands, at(next), deadline) {
                 Some(c) => {
                     best = Some(c);
-                    misses = 0;
+                    (k, stride) = (next, if k == top { search::STRIDE } else { stride });
                 }
-                None => misses += 1,
+                None => stride = if k == top { 0 } else { stride / 2 },
             }
         }
         best
@@ -380,7 +385,13 @@ impl Layout {
             .map_or(u64::MAX, |h| h.saturating_sub(c.tray_ns + 1))
             .min(tray_max.saturating_sub(c.tray_ns));
         let t_min = lo.saturating_sub(c.tray_ns);
-        let shifts = BuiltinPlanner::fit_until(table, c, 0, t_min, cap)?;
+        // No wait lasts a period: the nips gripping the resting sheet would
+        // be held over their own copy a period on. So the feed is at most
+        // one period per wait before `t_min`, and the fit need not look
+        // further back (a search from time zero walked every copy).
+        let waits = c.segments.len().saturating_sub(1) as u64;
+        let feed_min = t_min.saturating_sub(self.period.saturating_mul(waits));
+        let shifts = BuiltinPlanner::fit_until(table, c, feed_min, t_min, cap)?;
         let done = shifts.last().copied().unwrap_or(0) + c.tray_ns;
         let inside = hi.is_none_or(|h| done < h) && done <= tray_max;
         (inside && !self.meets_own_copies(c, &shifts)).then_some((done, shifts))

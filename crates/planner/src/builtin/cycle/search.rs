@@ -13,11 +13,16 @@
 //! (`PlannerConfig::cycle_search`, 150 by default; 0 turns the search off). Budgets count visits, not
 //! time, so the cycle found is the same on every machine.
 //!
-//! The periods are tried downwards from the greedy's, in its 1 % steps:
-//! while one places, the next shorter is tried; [`MISSES`] periods in a
-//! row that do not place end the search. Placement is not monotone in the
-//! period, so a miss does not prove that nothing shorter places; waiting
-//! for two misses found 3 % shorter cycles on the mixed job but took three
+//! The periods are tried downwards from the greedy's, in steps of 1 % of
+//! the bound: first the next shorter, and if it does not place the search
+//! ends; else [`STRIDE`] steps at a time while periods place, the stride
+//! halved at each that does not, down to one step. Placement is not
+//! monotone in the period, so a miss does not prove that nothing shorter
+//! places. On the mixed job the periods that place run 30 steps down from
+//! the greedy's; strides find the same cycle with a third of the searches
+//! (with a rest after the last image each search fits twice the
+//! candidates). Waiting for two misses in one-step descent found 3 %
+//! shorter cycles on the mixed job (before those rests) but took three
 //! times as long, and cost the default scenario 3 % (its cycle starts
 //! mid-job, where a shorter grid meets more of the sheets in flight).
 
@@ -29,8 +34,8 @@ use std::sync::Arc;
 /// Candidates tried per slot, earliest-finishing first.
 pub(super) const BRANCHING: usize = 4;
 
-/// Periods in a row that do not place before the search stops.
-pub(super) const MISSES: usize = 1;
+/// Steps (1 % of the bound each) between the first periods searched.
+pub(super) const STRIDE: u64 = 8;
 
 /// One slot order's search: the candidates, the layout, the order, and the
 /// slot visits left in the budget.
