@@ -46,6 +46,8 @@ struct Candidate {
     /// assignment is what the budget should go to, and a sheet planned
     /// alone gains nothing by waiting before the tray.
     cycle_only: bool,
+    /// Whether the sheet rests after its last image ([`crate::shape::Rest::Tail`]).
+    tail: bool,
 }
 
 type Key = (Vec<(bool, bool)>, Option<ModuleIx>, ModuleIx, u64);

@@ -66,8 +66,7 @@
 //!    of `p`) in a modulo reservation table, each slot at its earliest fit
 //!    between its neighbours' tray times and never meeting its own copies one
 //!    period on; the period starts at the throughput bound's and grows by 1 %
-//!    steps (4 % while the search below is on) until the placement
-//!    succeeds. Then a depth-first search tries shorter periods, downwards
+//!    steps until the placement succeeds. Then a depth-first search tries shorter periods, downwards
 //!    from that one while they place (one step first, then 8 at a time,
 //!    halved at each period that does not place): it keeps
 //!    the slot orders and exit windows but backtracks over each slot's four

@@ -165,6 +165,7 @@ impl BuiltinPlanner<'_> {
                         tray_ns,
                         waste,
                         cycle_only: side || rest == Some(Rest::Tail),
+                        tail: rest == Some(Rest::Tail),
                     }));
                 }
             }

@@ -5,8 +5,8 @@
 //! of `m` consecutive sheets and their feed offsets, such that the cycle
 //! repeated every `T` collides neither with itself nor with its own copies,
 //! and its sheets leave in page order, cycle after cycle. `T` starts at the
-//! throughput bound's period of `m` sheets and grows (1 % steps, or 4 %
-//! before the search, to 64 % over it) until a greedy placement of the slots in a modulo reservation
+//! throughput bound's period of `m` sheets and grows (1 % steps, to 64 %
+//! over it) until a greedy placement of the slots in a modulo reservation
 //! table succeeds, from any slot in page order or the slowest kinds first. The grid is anchored so
 //! that no sheet of the first cycle is due before its release, nor the first
 //! sheet at the tray before the sheets already planned to its output, nor
@@ -167,16 +167,13 @@ impl BuiltinPlanner<'_> {
             return None;
         }
         // The first period that places greedily, in 1 % steps over the
-        // bound: every step when it is the result (search off), since
-        // placement is not monotone in the period (a coarser scan refined
-        // below its first success missed periods 3 % shorter); every 4th
-        // when the search below refines it. Past the deadline no further
-        // placement is tried.
+        // bound: every step, since placement is not monotone in the period
+        // (a coarser scan refined below its first success missed periods 3 %
+        // shorter, and with the search after it, 5 % on the one-engine mono
+        // duplex job). Past the deadline no further placement is tried.
         let at = |k: u64| t_bound + t_bound * k / 100;
-        let step = if self.config.cycle_search > 0 { 4 } else { 1 };
-        let greedy = (0..=STEPS)
-            .step_by(step)
-            .find_map(|k| Some((k, self.place_cycle(&cands, at(k), deadline)?)));
+        let greedy =
+            (0..=STEPS).find_map(|k| Some((k, self.place_cycle(&cands, at(k), deadline)?)));
         // Then the depth-first search, downwards from just below it.
         let top = greedy.as_ref().map_or(STEPS + 1, |(k, _)| *k);
         let mut best = greedy.map(|(_, c)| c);
@@ -194,7 +191,38 @@ impl BuiltinPlanner<'_> {
                 None => stride = if k == top { 0 } else { stride / 2 },
             }
         }
-        best
+        best.map(|c| self.without_tails(&cands, c, deadline))
+    }
+
+    /// `cycle`, or else one at its period in which no sheet waits after its
+    /// last image, if one places. A job whose cycle starts mid-job (its grid
+    /// moved past the sheets in flight) ran slower on such a cycle than on
+    /// one of the same period without those waits (the default scenario's
+    /// duplex job: 121.5 against 123.1 ppm).
+    fn without_tails(
+        &self,
+        cands: &[Vec<Arc<Candidate>>],
+        cycle: Cycle,
+        deadline: Deadline,
+    ) -> Cycle {
+        if !cycle.slots.iter().any(|(c, _)| c.tail) {
+            return cycle;
+        }
+        let plain: Vec<Vec<Arc<Candidate>>> = cands
+            .iter()
+            .map(|cs| cs.iter().filter(|c| !c.tail).cloned().collect())
+            .collect();
+        if plain.iter().any(Vec::is_empty) {
+            return cycle;
+        }
+        let searched = || {
+            (self.config.cycle_search > 0)
+                .then(|| self.search_cycle(&plain, cycle.period, deadline))
+                .flatten()
+        };
+        self.place_cycle(&plain, cycle.period, deadline)
+            .or_else(searched)
+            .unwrap_or(cycle)
     }
 
     /// Page order from each slot in turn (a cycle has no first sheet), then
