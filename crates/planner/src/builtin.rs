@@ -40,17 +40,13 @@ struct Candidate {
     /// a colour engine): they spend the scarcer capability, so among plans
     /// that complete at the same time the planner takes the one with fewer.
     waste: u32,
-    /// For cycles only: a route into or out of an engine by its other ramp
-    /// ([`BuiltinPlanner::side_variants`]), or a rest after the last image
-    /// ([`crate::shape::Rest::Tail`]). Sheet by sheet, the fastest route per
-    /// assignment is what the budget should go to, and a sheet planned
-    /// alone gains nothing by waiting before the tray.
-    cycle_only: bool,
     /// Whether the sheet rests after its last image ([`crate::shape::Rest::Tail`]).
     tail: bool,
 }
 
-type Key = (Vec<(bool, bool)>, Option<ModuleIx>, ModuleIx, u64);
+/// A sheet kind's candidates: (sides and colour of its images, feeder,
+/// output, sheet length bits, the cycle-only ones).
+type Key = (Vec<(bool, bool)>, Option<ModuleIx>, ModuleIx, u64, bool);
 
 /// The built-in planner (see the crate docs for the algorithm).
 pub struct BuiltinPlanner<'p> {

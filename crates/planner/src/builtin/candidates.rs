@@ -1,6 +1,7 @@
 //! Candidates: the ways to serve a kind of sheet (route, engines, shape,
-//! holds), built once per kind and output and cached; for cycles also the
-//! routes that enter or leave an engine by its other ramp.
+//! holds), built once per kind and output and cached; for cycles also,
+//! built when a cycle first asks, the routes that enter or leave an engine
+//! by its other ramp and the shapes that rest after the last image.
 
 use super::{BuiltinPlanner, Candidate, Key, split_segments};
 use crate::request::SheetRequest;
@@ -29,43 +30,59 @@ impl BuiltinPlanner<'_> {
             .collect();
         let mut out = Vec::new();
         for feeder in self.feeders(r) {
-            let key: Key = (key_marks.clone(), feeder, output, r.length_m.to_bits());
-            if !self.cache.contains_key(&key) {
-                let built = self.build_candidates(&r.marks, feeder, output, r.length_m);
-                let compiled = built
-                    .into_iter()
-                    .map(|c| {
-                        let mut c = Arc::try_unwrap(c).unwrap_or_else(|shared| (*shared).clone());
-                        c.compiled = self.reservations.compile(&c.holds);
-                        split_segments(&mut c);
-                        Arc::new(c)
-                    })
-                    .collect();
-                self.cache.insert(key.clone(), compiled);
+            let mut mine = Vec::new();
+            // For cycles only, built when a cycle first asks: routes into
+            // or out of an engine by its other ramp ([`Self::side_variants`];
+            // sheet by sheet, the fastest route per assignment is what the
+            // budget should go to) and rests after the last image
+            // ([`Rest::Tail`]: a sheet planned alone gains nothing by
+            // waiting before the tray).
+            let parts: &[bool] = if cycles { &[false, true] } else { &[false] };
+            for &extras in parts {
+                let key: Key = (
+                    key_marks.clone(),
+                    feeder,
+                    output,
+                    r.length_m.to_bits(),
+                    extras,
+                );
+                if !self.cache.contains_key(&key) {
+                    let built = self.build_candidates(&r.marks, feeder, output, r.length_m, extras);
+                    let compiled = built
+                        .into_iter()
+                        .map(|c| {
+                            let mut c =
+                                Arc::try_unwrap(c).unwrap_or_else(|shared| (*shared).clone());
+                            c.compiled = self.reservations.compile(&c.holds);
+                            split_segments(&mut c);
+                            Arc::new(c)
+                        })
+                        .collect();
+                    self.cache.insert(key.clone(), compiled);
+                }
+                mine.extend(self.cache[&key].iter().cloned());
             }
-            out.extend(
-                self.cache[&key]
-                    .iter()
-                    .filter(|c| cycles || !c.cycle_only)
-                    .cloned(),
-            );
+            mine.sort_by_key(|c| c.tray_ns);
+            out.extend(mine);
         }
         out
     }
 
     /// Candidates for every order of the images (a duplex sheet may be
-    /// imaged back first when its feeder presents the back).
+    /// imaged back first when its feeder presents the back): those for
+    /// cycles only if `extras`, else the others.
     fn build_candidates(
         &self,
         marks: &[Mark],
         feeder: Option<ModuleIx>,
         output: ModuleIx,
         sheet_m: f64,
+        extras: bool,
     ) -> Vec<Arc<Candidate>> {
-        let mut out = self.build_ordered(marks, feeder, output, sheet_m);
+        let mut out = self.build_ordered(marks, feeder, output, sheet_m, extras);
         if marks.len() == 2 && marks[0].side != marks[1].side {
             let reversed = [marks[1], marks[0]];
-            for c in self.build_ordered(&reversed, feeder, output, sheet_m) {
+            for c in self.build_ordered(&reversed, feeder, output, sheet_m, extras) {
                 // The same lanes in the other order of images is the same plan.
                 if !out
                     .iter()
@@ -85,6 +102,7 @@ impl BuiltinPlanner<'_> {
         feeder: Option<ModuleIx>,
         output: ModuleIx,
         sheet_m: f64,
+        extras: bool,
     ) -> Vec<Arc<Candidate>> {
         let engines = self
             .path
@@ -116,7 +134,11 @@ impl BuiltinPlanner<'_> {
             let Some(first) = self.path.fastest_route(&request) else {
                 continue;
             };
-            let variants = self.side_variants(&request, &first);
+            let variants = if extras {
+                self.side_variants(&request, &first)
+            } else {
+                Vec::new()
+            };
             let sided =
                 std::iter::once((first, false)).chain(variants.into_iter().map(|r| (r, true)));
             for (route, side) in sided {
@@ -131,6 +153,10 @@ impl BuiltinPlanner<'_> {
                 // Never resting, or resting in an inverter or before rejoining.
                 let rests = Shape::rests(self.path, &route, sheet_m);
                 for rest in std::iter::once(None).chain(rests.into_iter().map(Some)) {
+                    // For cycles only: the side variants and the tail rests.
+                    if (side || rest == Some(Rest::Tail)) != extras {
+                        continue;
+                    }
                     let forward_only = self.config.forward_only;
                     let Some(shape) =
                         Shape::with_rest(self.path, &route, sheet_m, &laws, forward_only, rest)
@@ -164,7 +190,6 @@ impl BuiltinPlanner<'_> {
                         hold_segs: Vec::new(),
                         tray_ns,
                         waste,
-                        cycle_only: side || rest == Some(Rest::Tail),
                         tail: rest == Some(Rest::Tail),
                     }));
                 }
