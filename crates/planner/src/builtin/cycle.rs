@@ -172,8 +172,14 @@ impl BuiltinPlanner<'_> {
         // shorter, and with the search after it, 5 % on the one-engine mono
         // duplex job). Past the deadline no further placement is tried.
         let at = |k: u64| t_bound + t_bound * k / 100;
+        // Greedily without the rests after the last image: the earliest
+        // fit takes one whenever it finishes first, and over-commits (the
+        // mixed job: 3.641 s with them, 3.425 s without); the search, which
+        // backtracks, has them all.
+        let plain = Self::without_tail_rests(&cands);
+        let greedy_on = plain.as_deref().unwrap_or(&cands);
         let greedy =
-            (0..=STEPS).find_map(|k| Some((k, self.place_cycle(&cands, at(k), deadline)?)));
+            (0..=STEPS).find_map(|k| Some((k, self.place_cycle(greedy_on, at(k), deadline)?)));
         // Then the depth-first search, downwards from just below it.
         let top = greedy.as_ref().map_or(STEPS + 1, |(k, _)| *k);
         let mut best = greedy.map(|(_, c)| c);
@@ -208,13 +214,9 @@ impl BuiltinPlanner<'_> {
         if !cycle.slots.iter().any(|(c, _)| c.tail) {
             return cycle;
         }
-        let plain: Vec<Vec<Arc<Candidate>>> = cands
-            .iter()
-            .map(|cs| cs.iter().filter(|c| !c.tail).cloned().collect())
-            .collect();
-        if plain.iter().any(Vec::is_empty) {
+        let Some(plain) = Self::without_tail_rests(cands) else {
             return cycle;
-        }
+        };
         let searched = || {
             (self.config.cycle_search > 0)
                 .then(|| self.search_cycle(&plain, cycle.period, deadline))
@@ -223,6 +225,16 @@ impl BuiltinPlanner<'_> {
         self.place_cycle(&plain, cycle.period, deadline)
             .or_else(searched)
             .unwrap_or(cycle)
+    }
+
+    /// Each slot's candidates without the rests after the last image, or
+    /// `None` if a slot would have none.
+    fn without_tail_rests(cands: &[Vec<Arc<Candidate>>]) -> Option<Vec<Vec<Arc<Candidate>>>> {
+        let plain: Vec<Vec<Arc<Candidate>>> = cands
+            .iter()
+            .map(|cs| cs.iter().filter(|c| !c.tail).cloned().collect())
+            .collect();
+        (!plain.iter().any(Vec::is_empty)).then_some(plain)
     }
 
     /// Page order from each slot in turn (a cycle has no first sheet), then
