@@ -152,7 +152,7 @@ fn mixed(n: usize) -> Vec<(Ink, Option<Ink>)> {
 }
 
 /// With the search off, the mixed job keeps the greedy placement's cycle
-/// (140 ppm on 240 sheets, 70 % of the bound; with the search: 81 %, see
+/// (132 ppm on 240 sheets, 66 % of the bound; with the search: 81 %, see
 /// below).
 #[test]
 fn the_cycle_search_can_be_turned_off() {
@@ -176,7 +176,7 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
     // On its cycle the planner reaches 162.8 ppm on 240 such sheets (bound
-    // 200.4, the output's; 140.1 with the greedy placement alone, 146.4
+    // 200.4, the output's; 131.8 with the greedy placement alone, 146.4
     // without the rests after the last image).
     assert!(
         ppm >= 0.78 * bound,

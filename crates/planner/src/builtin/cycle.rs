@@ -172,14 +172,12 @@ impl BuiltinPlanner<'_> {
         // shorter, and with the search after it, 5 % on the one-engine mono
         // duplex job). Past the deadline no further placement is tried.
         let at = |k: u64| t_bound + t_bound * k / 100;
-        // Greedily without the rests after the last image: the earliest
-        // fit takes one whenever it finishes first, and over-commits (the
-        // mixed job: 3.641 s with them, 3.425 s without); the search, which
-        // backtracks, has them all.
-        let plain = Self::without_tail_rests(&cands);
-        let greedy_on = plain.as_deref().unwrap_or(&cands);
+        // With the rests after the last image too: without them the mixed
+        // job places greedily at 3.425 s rather than 3.641 s, but its search
+        // ends at the same period and the mixed job with the engines'
+        // inverting exits failed loses 7 % (130.6 against 141.1 ppm).
         let greedy =
-            (0..=STEPS).find_map(|k| Some((k, self.place_cycle(greedy_on, at(k), deadline)?)));
+            (0..=STEPS).find_map(|k| Some((k, self.place_cycle(&cands, at(k), deadline)?)));
         // Then the depth-first search, downwards from just below it.
         let top = greedy.as_ref().map_or(STEPS + 1, |(k, _)| *k);
         let mut best = greedy.map(|(_, c)| c);
