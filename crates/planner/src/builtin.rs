@@ -100,7 +100,7 @@ impl<'p> BuiltinPlanner<'p> {
                 (None, None) => self.outputs(),
             };
             for o in outputs {
-                let _ = self.candidates(r, o);
+                let _ = self.candidates_with(r, o, self.config.cycles);
             }
         }
     }

@@ -60,7 +60,18 @@ impl BuiltinPlanner<'_> {
                         .collect();
                     self.cache.insert(key.clone(), compiled);
                 }
-                mine.extend(self.cache[&key].iter().cloned());
+                // The extras' other order of images may repeat a plain one.
+                let fresh: Vec<Arc<Candidate>> = self.cache[&key]
+                    .iter()
+                    .filter(|c| {
+                        !extras
+                            || !mine.iter().any(|o: &Arc<Candidate>| {
+                                o.route.lanes == c.route.lanes && o.shape.buffers == c.shape.buffers
+                            })
+                    })
+                    .cloned()
+                    .collect();
+                mine.extend(fresh);
             }
             mine.sort_by_key(|c| c.tray_ns);
             out.extend(mine);

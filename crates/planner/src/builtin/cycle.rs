@@ -184,15 +184,23 @@ impl BuiltinPlanner<'_> {
         // One step below it first: if that does not place, the search
         // ends. Then strides of [`search::STRIDE`] steps while periods
         // place, halved at each that does not, down to one step.
-        let (mut k, mut stride) = (top, 1);
+        // The search is deterministic: a step that missed is not tried again.
+        let (mut k, mut stride, mut missed) = (top, 1, None);
         while stride > 0 && k > 0 && !deadline.passed() && self.config.cycle_search > 0 {
             let next = k.saturating_sub(stride);
+            if missed.is_some_and(|m| next <= m) {
+                stride /= 2;
+                continue;
+            }
             match self.search_cycle(&cands, at(next), deadline) {
                 Some(c) => {
                     best = Some(c);
                     (k, stride) = (next, if k == top { search::STRIDE } else { stride });
                 }
-                None => stride = if k == top { 0 } else { stride / 2 },
+                None => {
+                    missed = Some(next);
+                    stride = if k == top { 0 } else { stride / 2 };
+                }
             }
         }
         best.map(|c| self.without_tails(&cands, c, deadline))

@@ -15,9 +15,10 @@ pub enum Rest {
     Rejoin,
     /// After the last image: at the first port past the last engine where
     /// the sheet lies wholly on plain nip modules (a highway or a
-    /// connector). Waiting there puts its tray time off without holding an
-    /// engine, an inverter or a gate, so sheets whose routes differ in
-    /// length can still leave in page order at the output's pace.
+    /// connector) and leaves on a plain nip module or a merge. Waiting
+    /// there puts its tray time off without holding an engine, an inverter
+    /// or a gate, so sheets whose routes differ in length can still leave
+    /// in page order at the output's pace.
     Tail,
 }
 
@@ -32,7 +33,6 @@ pub(super) fn rest_ports(
 ) -> Vec<usize> {
     let kind = |i: usize| &path.modules[path.lanes[route.lanes[i]].module].kind;
     let free = |i: usize| fixed[i].is_none() && path.lanes[route.lanes[i]].transit_ns.is_none();
-    let plain = |i: usize| matches!(kind(i), ModuleKind::Nip) && free(i);
     let n = route.lanes.len();
     let inverters = (0..n).filter(|&i| {
         matches!(kind(i), ModuleKind::Inverter { .. })
@@ -68,14 +68,31 @@ pub(super) fn rest_ports(
             let Some(last) = (0..n).rev().find(|&i| engine(i)) else {
                 return Vec::new();
             };
-            // Port `j` is the lead's position; the sheet lies on every lane
-            // ending past `port_m[j] - sheet_m`, and leaves from rest on
-            // lane `j`, which must not impose a speed either.
+            // Port `j` is the lead's position. The sheet lies on every lane
+            // ending past `port_m[j] - sheet_m`: plain nip modules without a
+            // fixed transit (the speed at their own start ports does not
+            // matter: the sheet passed those at speed). It leaves from rest
+            // on lane `j`, on which no speed is imposed: a plain nip module,
+            // or a director merging it into traffic, whose gate is held only
+            // over the half next to its exit (an inverter, a split's or a
+            // cross director's gate entered there would be held for the
+            // whole wait). Resting right before such a merge is what helps:
+            // on the mixed job, only nip lanes there leave it at 146.4 ppm.
             let end_m = |i: usize| route.starts_m.get(i + 1).copied().unwrap_or(route.length_m);
+            let nip = |i: usize| {
+                matches!(kind(i), ModuleKind::Nip)
+                    && path.lanes[route.lanes[i]].transit_ns.is_none()
+            };
+            let merge = |j: usize| {
+                matches!(kind(j), ModuleKind::Director { .. })
+                    && path.junction(route.lanes[j]) == topology::Junction::Exit
+            };
             (last + 2..n)
                 .find(|&j| {
                     let tail_m = route.starts_m[j] - sheet_m;
-                    free(j) && (0..j).filter(|&i| end_m(i) > tail_m).all(plain)
+                    free(j)
+                        && (nip(j) || merge(j))
+                        && (0..j).filter(|&i| end_m(i) > tail_m).all(nip)
                 })
                 .into_iter()
                 .collect()
