@@ -478,8 +478,9 @@ fn a_sheet_stops_in_an_engines_inverter() {
 /// Sheets whose last images are made on different engines reach the
 /// output after different times; to leave in page order at the output's
 /// pace, some wait after their last image, at rest wholly on plain nip
-/// modules (a highway or a connector, never an engine, inverter or gate):
-/// on the mixed job's cycle, at least one sheet a cycle.
+/// modules (a highway or a connector, never an engine, inverter or gate),
+/// leaving on a nip module or a merge: on the mixed job's cycle, at least
+/// one sheet a cycle.
 #[test]
 fn a_sheet_waits_after_its_last_image_to_leave_in_page_order() {
     let (plans, findings, _, _) = plan_job(mixed(96));
@@ -508,6 +509,15 @@ fn a_sheet_waits_after_its_last_image_to_leave_in_page_order() {
             let quickest = (2.0 * ds / 10.0).sqrt().max(ds / 1.5);
             if out > quickest + 1e-3 {
                 waits += 1;
+                // It leaves on a nip module or a merge, whose gate is not
+                // held while it waits.
+                let leaves = lanes[j];
+                let merge = path.junction(leaves) == topology::Junction::Exit;
+                match kind(leaves) {
+                    topology::ModuleKind::Nip => {}
+                    topology::ModuleKind::Director { .. } if merge => {}
+                    other => panic!("page {} leaves its rest into {other:?}", p.id.page),
+                }
             }
         }
     }

@@ -99,3 +99,80 @@ pub(super) fn rest_ports(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape::imaging::imaging;
+    use topology::{Ink, Junction, Mark, RouteRequest, Side};
+
+    /// On the fastest PARC route of every feeder, output and engine (or
+    /// pair of engines, duplex), a tail rest lies past the last engine, the
+    /// sheet wholly on plain nip modules, and leaves on a nip module or a
+    /// merge; some leave on a merge (right before one is where resting
+    /// helps the mixed job: 162.8 ppm, 146.4 with nip lanes only). No PARC
+    /// route's first port with the sheet on nips leads into a split, a
+    /// cross director or an inverter, so that exclusion is not exercised.
+    #[test]
+    fn a_tail_rest_leaves_on_a_nip_module_or_a_merge() {
+        let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+        let path = PaperPath::build(&spec).expect("valid fixture");
+        let sheet_m = 0.2794;
+        let kind = |l: usize| &path.modules[path.lanes[l].module].kind;
+        let of = |f: fn(&ModuleKind) -> bool| path.modules_where(f);
+        let mut merges = 0;
+        let engines = of(|k| matches!(k, ModuleKind::MarkingEngine { .. }));
+        let mark = |side| Mark {
+            side,
+            ink: Ink::Mono,
+        };
+        // One image on each engine, and duplex on each pair of engines.
+        let mut jobs: Vec<(Vec<Mark>, Vec<usize>)> = Vec::new();
+        for &a in &engines {
+            jobs.push((vec![mark(Side::Front)], vec![a]));
+            for &b in &engines {
+                jobs.push((vec![mark(Side::Front), mark(Side::Back)], vec![a, b]));
+            }
+        }
+        for f in of(|k| matches!(k, ModuleKind::Feeder { .. })) {
+            for (marks, engines) in &jobs {
+                for o in of(|k| matches!(k, ModuleKind::Output { .. })) {
+                    let request = RouteRequest {
+                        feeder: Some(f),
+                        output: Some(o),
+                        marks: marks.clone(),
+                        engines: engines.clone(),
+                        avoid: vec![],
+                    };
+                    let Some(route) = path.fastest_route(&request) else {
+                        continue;
+                    };
+                    let mut port_m = route.starts_m.clone();
+                    port_m.push(route.length_m);
+                    let im = imaging(&path, &route, &port_m, sheet_m).expect("a shape");
+                    let ports = rest_ports(&path, &route, sheet_m, &im.fixed, Rest::Tail);
+                    let n = route.lanes.len();
+                    let engine = |i: &usize| {
+                        matches!(kind(route.lanes[*i]), ModuleKind::MarkingEngine { .. })
+                    };
+                    let last = (0..n).rev().find(engine).expect("an engine");
+                    let on_nips = |j: usize| {
+                        (0..j)
+                            .filter(|&i| port_m[i + 1] > port_m[j] - sheet_m)
+                            .all(|i| matches!(kind(route.lanes[i]), ModuleKind::Nip))
+                    };
+                    for &j in &ports {
+                        assert!(j > last + 1 && on_nips(j), "port {j} of {:?}", route.lanes);
+                        let l = route.lanes[j];
+                        let merge = matches!(kind(l), ModuleKind::Director { .. })
+                            && path.junction(l) == Junction::Exit;
+                        let nip = matches!(kind(l), ModuleKind::Nip);
+                        assert!(nip || merge, "leaves into {:?}", kind(l));
+                        merges += usize::from(merge);
+                    }
+                }
+            }
+        }
+        assert!(merges > 0, "no rest before a merge");
+    }
+}
