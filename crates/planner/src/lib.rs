@@ -111,7 +111,8 @@
 //! reach the tray after different times, and with rigid routes an engine's
 //! sheets could not be spaced at its image time while the tray takes them
 //! in page order at the output's pace (mixed job: 146.4 ppm without these
-//! rests, 162.8 with). Each way (never resting, each rest) is its own
+//! rests, 162.8 with; 166.9 since each slot's candidates are the quickest
+//! over all feeders). Each way (never resting, each rest) is its own
 //! candidate. Among candidates that complete at the same
 //! time the planner takes the one that makes fewer mono images on colour
 //! engines (colour capacity is the scarcer). This keeps planning fast and

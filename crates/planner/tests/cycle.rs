@@ -152,7 +152,7 @@ fn mixed(n: usize) -> Vec<(Ink, Option<Ink>)> {
 }
 
 /// With the search off, the mixed job keeps the greedy placement's cycle
-/// (132 ppm on 240 sheets, 66 % of the bound; with the search: 81 %, see
+/// (132 ppm on 240 sheets, 66 % of the bound; with the search: 83 %, see
 /// below).
 #[test]
 fn the_cycle_search_can_be_turned_off() {
@@ -175,11 +175,12 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     let (plans, findings, ppm, bound) = plan_job(mixed(96));
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // On its cycle the planner reaches 162.8 ppm on 240 such sheets (bound
-    // 200.4, the output's; 131.8 with the greedy placement alone, 146.4
-    // without the rests after the last image).
+    // On its cycle the planner reaches 166.9 ppm on 240 such sheets (bound
+    // 200.4, the output's; 131.6 with the greedy placement alone). The
+    // floor fails with each feeder's candidates sorted on their own (162.8
+    // ppm on 240 sheets, 81.1 % on these 96).
     assert!(
-        ppm >= 0.78 * bound,
+        ppm >= 0.82 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }

@@ -11,7 +11,8 @@ use std::sync::Arc;
 use topology::{Ink, Mark, ModuleIx, ModuleKind, Route, RouteRequest};
 
 impl BuiltinPlanner<'_> {
-    /// Candidates for a sheet kind towards `output`, built once and cached.
+    /// Candidates for a sheet kind towards `output`, built once and cached,
+    /// quickest first (by time from feed to tray).
     pub(super) fn candidates(&mut self, r: &SheetRequest, output: ModuleIx) -> Vec<Arc<Candidate>> {
         self.candidates_with(r, output, true)
     }
@@ -76,6 +77,11 @@ impl BuiltinPlanner<'_> {
             mine.sort_by_key(|c| c.tray_ns);
             out.extend(mine);
         }
+        // Quickest first over all feeders (stable: ties keep the feeders'
+        // order): a cycle takes the first `CANDIDATES` of each slot, which
+        // were all the first feeder's while each feeder's were sorted on
+        // their own (the mixed job: 162.8 ppm then, 166.9 now).
+        out.sort_by_key(|c| c.tray_ns);
         out
     }
 

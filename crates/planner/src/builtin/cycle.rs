@@ -176,7 +176,8 @@ impl BuiltinPlanner<'_> {
         // With the rests after the last image too: without them the mixed
         // job places greedily at 3.425 s rather than 3.641 s, but its search
         // ends at the same period and the mixed job with the engines'
-        // inverting exits failed loses 7 % (130.6 against 141.1 ppm).
+        // inverting exits failed loses 7 % (130.6 against 141.1 ppm, measured
+        // before the candidates came quickest first over all feeders).
         let greedy =
             (0..=STEPS).find_map(|k| Some((k, self.place_cycle(&cands, at(k), deadline)?)));
         // Then the depth-first search, downwards from just below it.

@@ -1,5 +1,5 @@
 //! Candidates: besides the fastest route per engine assignment, routes that
-//! enter or leave an engine by its other ramp.
+//! enter or leave an engine by its other ramp; their order.
 
 use super::BuiltinPlanner;
 use crate::request::{PlannerConfig, SheetId, SheetRequest};
@@ -116,6 +116,29 @@ fn an_engine_is_also_left_past_its_inverting_exit() {
     assert!(
         mine.iter().any(|c| exit(c) == at("engine-1-to-hw1")),
         "no way out past the inverter"
+    );
+}
+
+/// With any feeder allowed, a kind's candidates come quickest first over
+/// all feeders, not feeder after feeder: a cycle takes the first
+/// `CANDIDATES` of each slot, and with each feeder's sorted on their own
+/// those were all the first feeder's.
+#[test]
+fn candidates_come_quickest_first_over_every_feeder() {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let r = SheetRequest {
+        feeder: None,
+        ..mono_duplex(&path)
+    };
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let all = planner.candidates(&r, ix(&path, "output-1"));
+    assert!(all.windows(2).all(|w| w[0].tray_ns <= w[1].tray_ns));
+    let feeder = |c: &super::Candidate| path.lanes[c.route.lanes[0]].module;
+    let first: Vec<usize> = all.iter().take(64).map(|c| feeder(c)).collect();
+    assert!(
+        first.iter().any(|&f| f != first[0]),
+        "the 64 quickest all start at one feeder"
     );
 }
 

@@ -110,7 +110,8 @@ mod tests {
     /// pair of engines, duplex), a tail rest lies past the last engine, the
     /// sheet wholly on plain nip modules, and leaves on a nip module or a
     /// merge; some leave on a merge (right before one is where resting
-    /// helps the mixed job: 162.8 ppm, 146.4 with nip lanes only). No PARC
+    /// helps the mixed job: 162.8 ppm, 146.4 with nip lanes only, both
+    /// measured before the candidates' order was fixed; 166.9 now). No PARC
     /// route's first port with the sheet on nips leads into a split, a
     /// cross director or an inverter, so that exclusion is not exercised.
     #[test]

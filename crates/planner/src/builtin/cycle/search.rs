@@ -6,7 +6,7 @@
 //! commits each slot to its earliest fit: the quickest candidate of one slot may take
 //! the director lanes or the engine time that the next slots need (the
 //! mixed job of `scenarios/mixed-long.ron` placed greedily repeats every
-//! 3.641 s, searched every 2.946 s). The search keeps the slot order and the exit windows of the
+//! 3.641 s, searched every 2.874 s). The search keeps the slot order and the exit windows of the
 //! greedy placement but backtracks: at each slot it tries the
 //! [`BRANCHING`] earliest-finishing candidates in turn, within a budget of
 //! slot visits (each fits every candidate of one slot) per slot order

@@ -46,7 +46,8 @@ fn a_cycle_started_mid_job_keeps_every_later_sheet_on_its_grid() {
     }
 }
 
-/// Four mono duplex sheets on the 64 fastest candidates of each slot: at
+/// Four duplex sheets (colour front, mono back) on the 64 fastest
+/// candidates of each slot: at
 /// the shortest of the 1 % steps over the bound at which the depth-first
 /// search places them, the greedy placement (each slot at its earliest
 /// fit) meets the gates or engines an earlier slot took and fails; the
@@ -56,7 +57,7 @@ fn the_search_places_a_duplex_cycle_where_the_greedy_cannot() {
     let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
     let path = PaperPath::build(&spec).expect("valid fixture");
     let mark = |side, ink| Mark { side, ink };
-    let duplex = [mark(Side::Front, Ink::Mono), mark(Side::Back, Ink::Mono)];
+    let duplex = [mark(Side::Front, Ink::Colour), mark(Side::Back, Ink::Mono)];
     let reqs = job(0, 4, 0, &duplex);
     let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
     let output = planner.allowed_outputs(&reqs[0])[0];
