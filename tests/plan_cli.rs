@@ -260,3 +260,17 @@ fn one_sheet_has_no_steady_state_load_but_still_a_chart() {
     assert!(svg.contains(">engine<") && svg.ends_with("</svg>\n"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn sheets_the_failed_modules_leave_unprintable_are_bad_input_and_nothing_is_written() {
+    let dir = scratch("all-engines-failed");
+    let svg = dir.join("plan.svg");
+    let failed = r#"disturbances.failed_modules=["engine-1","engine-2","engine-3","engine-4"]"#;
+    let out = paperpath(&["plan", "--set", failed, "--svg", svg.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("failed_modules"), "{err}");
+    assert!(!svg.exists(), "a chart of an impossible plan was written");
+    let out = paperpath(&["check", "scenarios/default.ron", "--set", failed]);
+    assert_eq!(out.status.code(), Some(2), "check let it pass");
+}

@@ -62,7 +62,8 @@ pub struct Outcome {
     pub plans: Vec<Result<SheetPlan, PlanError>>,
     /// Planning time per sheet, µs.
     pub times_us: Vec<f64>,
-    /// Jobs planned on a cycle: (job, sheets per cycle, period ns).
+    /// Jobs planned on a cycle: (job, sheets per cycle, period ns, first
+    /// page on the cycle).
     pub cycles: Vec<(usize, usize, u64, usize)>,
 }
 
@@ -186,24 +187,11 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         None => plan_all(&s, rules),
     };
     let mut report = report(&s, &outcome);
-    if let Some(file) = &args.pddl_plan {
-        let src = sources.as_ref().ok_or_else(|| {
-            CliError::flag(
-                "--pddl-plan",
-                "the scenario names no PDDL domain and problem files (an `ipc` origin with `domain_file` and `problem_file`; `paperpath import-ipc` writes them)",
-            )
-        })?;
-        let written = src.write(&s, &outcome, file)?;
-        report.pddl_plan = Some(PddlJson {
-            file: file.display().to_string(),
-            actions: written.actions,
-            makespan_ticks: written.makespan,
-            max_lag_ticks: written.max_lag,
-        });
-    }
-    if let Some(file) = &args.svg {
-        let chart = crate::plan_chart::svg(&s, &outcome, report.throughput_bound_ppm);
-        crate::output::write_atomic(file, chart.as_bytes())?;
+    // No output file for a plan that is incomplete or breaks a rule: the
+    // report (stdout) says what is wrong, the status how (2 or 1).
+    let failure = failure(&s, &report, args.planner.is_some());
+    if failure.is_none() {
+        write_files(args, &s, &outcome, sources.as_ref(), &mut report)?;
     }
     if args.json {
         outln!(
@@ -213,26 +201,83 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     } else {
         out!("{}", human(&s, &report));
     }
-    if !report.unplanned.is_empty() {
-        return Err(CliError::flag(
+    failure.map_or(Ok(()), Err)
+}
+
+/// `--pddl-plan` and `--svg`, each written whole or not at all.
+fn write_files(
+    args: &PlanArgs,
+    s: &LoadedScenario,
+    outcome: &Outcome,
+    sources: Option<&crate::pddl_plan::Sources>,
+    report: &mut PlanJson,
+) -> Result<(), CliError> {
+    if let Some(file) = &args.pddl_plan {
+        let src = sources.ok_or_else(|| {
+            CliError::flag(
+                "--pddl-plan",
+                "the scenario names no PDDL domain and problem files (an `ipc` origin with `domain_file` and `problem_file`; `paperpath import-ipc` writes them)",
+            )
+        })?;
+        let written = src.write(s, outcome, file)?;
+        report.pddl_plan = Some(PddlJson {
+            file: file.display().to_string(),
+            actions: written.actions,
+            makespan_ticks: written.makespan,
+            max_lag_ticks: written.max_lag,
+        });
+    }
+    if let Some(file) = &args.svg {
+        let chart = crate::plan_chart::svg(s, outcome, report.throughput_bound_ppm);
+        crate::output::write_atomic(file, chart.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// Why the plan fails, if it does: sheets that cannot be planned (bad
+/// input: exit 2), or the built-in planner's plan breaking a rule the
+/// verifier checks (a runtime failure, exit 1; an external planner's
+/// violations are reported as it runs).
+fn failure(s: &LoadedScenario, report: &PlanJson, external: bool) -> Option<CliError> {
+    if let Some(first) = report.unplanned.first() {
+        let failed = &s.scenario.disturbances.failed_modules;
+        let hint = if failed.is_empty() {
+            String::new()
+        } else {
+            format!(" (with disturbances.failed_modules = {failed:?})")
+        };
+        return Some(CliError::flag(
             "scenario",
             format!(
-                "{} sheet(s) cannot be planned: {}",
-                report.unplanned.len(),
-                report.unplanned[0]
+                "{} sheet(s) cannot be planned{hint}; first: {first}",
+                report.unplanned.len()
             ),
         ));
     }
-    Ok(())
+    (report.violations > 0 && !external).then(|| CliError::Runtime {
+        what: "plan".into(),
+        message: format!(
+            "the plan breaks {} rule(s) the verifier checks; first: {}",
+            report.violations,
+            report.violation_list.first().map_or("", String::as_str)
+        ),
+    })
 }
 
 fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
     let path = &s.fixture.paper_path;
     let ok = o.planned();
+    // Named by job id (the planner knows jobs by index).
     let unplanned = o
         .plans
         .iter()
-        .filter_map(|p| p.as_ref().err().map(|e| e.to_string()))
+        .filter_map(|p| p.as_ref().err())
+        .map(|planner::PlanError::NoRoute { job, page, why }| {
+            let id = s.scenario.jobs.get(*job).map_or("?", |j| j.id.as_str());
+            format!(
+                "job '{id}' page {page}: no route makes its images and reaches an output ({why})"
+            )
+        })
         .collect();
     let cfg = &s.scenario.planner;
     // An imported machine shares lanes by its domain's rules (VAL checks them).

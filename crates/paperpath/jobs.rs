@@ -84,7 +84,8 @@ pub fn config(s: &LoadedScenario) -> PlannerConfig {
         forward_only: p.forward_only,
         max_evaluations: p.max_evaluations as usize,
         laws: per_module,
-        deadline: (p.deadline_us > 0).then_some((now_ns as fn() -> u64, p.deadline_us * 1000)),
+        deadline: (p.deadline_us > 0)
+            .then_some((now_ns as fn() -> u64, p.deadline_us.saturating_mul(1000))),
         imported: None,
         cycles: p.cycles,
         cycle_search: p.cycle_search as usize,

@@ -174,7 +174,11 @@ impl<'p> BuiltinPlanner<'p> {
             for (k, nip) in lane.nips.iter().enumerate().filter(|_| !exact) {
                 let at = shape.port_m[i] + nip.at_m;
                 let (s, e) = (shape.time_at(at), shape.time_at(at + shape.sheet_m));
-                holds.push(Hold::new(Resource::Nip(leg.lane, k), s, e + nip_gap));
+                holds.push(Hold::new(
+                    Resource::Nip(leg.lane, k),
+                    s,
+                    e.saturating_add(nip_gap),
+                ));
             }
             let enter = shape.time_at(shape.port_m[i]);
             let leave = shape.time_at(shape.port_m[i + 1] + shape.sheet_m);

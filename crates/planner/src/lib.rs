@@ -62,8 +62,10 @@
 //!    (period `p ≤ 16`) and no other job's sheets are released meanwhile
 //!    (or, mid-job, from the page at which every other job's sheets are
 //!    planned: then for the rest of the job, its grid moved past the sheets
-//!    still in flight), the planner first places a cycle of `m = 4` or `8` slots (a multiple
-//!    of `p`) in a modulo reservation table, each slot at its earliest fit
+//!    still in flight), the planner first places a cycle of `m` slots, the
+//!    smallest multiple of `p` that is at least 4, and then the one at least
+//!    8 (each if the job has `2m` sheets; the shorter period per sheet wins),
+//!    in a modulo reservation table, each slot at its earliest fit
 //!    between its neighbours' tray times and never meeting its own copies one
 //!    period on; the period starts at the throughput bound's and grows by 1 %
 //!    steps until the placement succeeds. Then a depth-first search tries shorter periods, downwards
@@ -72,8 +74,9 @@
 //!    the slot orders and exit windows but backtracks over each slot's four
 //!    earliest-finishing candidates, within a fixed count of slot visits
 //!    (`PlannerConfig::cycle_search`, scenario `planner.cycle_search`; 0
-//!    turns it off; deterministic on every machine; a mono duplex job, which the greedy
-//!    placement cycles at 90 % of the bound, runs at the bound). No
+//!    turns it off; deterministic on every machine; the mixed job of
+//!    `scenarios/mixed-long.ron`, which the greedy placement cycles at 66 %
+//!    of the bound, runs at 83 %). No
 //!    guarantee of the shortest period: the search is cut by its budget,
 //!    and a period that does not place ends it. Each sheet of the job then takes its
 //!    slot's candidate exactly on the cycle's grid when the real

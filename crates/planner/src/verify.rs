@@ -9,11 +9,11 @@
 use crate::plan::SheetPlan;
 use crate::request::SheetRequest;
 use control::{ClosedLoop, Controller, DiscreteToc, Law, Limits, Transfer, Waypoint};
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use topology::{Junction, ModuleKind, PaperPath, PortKind};
 
 /// What the verifier tracks occupancy of.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 enum Held {
     Nip(usize, usize),
     Module(usize),
@@ -68,9 +68,9 @@ pub fn verify_sharing(
     if by_id.len() != plans.len() {
         v.push("a sheet is planned twice".into());
     }
-    let mut occupancy: HashMap<Held, Vec<(f64, f64, String)>> = HashMap::new();
-    let mut directors: HashMap<usize, Vec<(f64, f64, usize, String)>> = HashMap::new();
-    let mut images: HashMap<usize, Vec<f64>> = HashMap::new();
+    let mut occupancy: BTreeMap<Held, Vec<(f64, f64, String)>> = BTreeMap::new();
+    let mut directors: BTreeMap<usize, Vec<(f64, f64, usize, String)>> = BTreeMap::new();
+    let mut images: BTreeMap<usize, Vec<f64>> = BTreeMap::new();
     for r in requests {
         let Some(p) = by_id.get(&r.id) else {
             v.push(format!("sheet {}.{} has no plan", r.id.job, r.id.page));
@@ -270,8 +270,15 @@ fn check_transfers(
     for (i, t) in p.transfers.iter().enumerate() {
         let (a, b) = (p.waypoints[i], p.waypoints[i + 1]);
         let from = Waypoint::new(a.t_ns as f64 * 1e-9, a.s_m, a.v);
-        let to = Waypoint::new(b.t_ns as f64 * 1e-9, b.s_m, b.v);
-        let Ok(tr) = Transfer::new(from, to) else {
+        // The transfer in its own time and place, its duration from the
+        // integer times: absolute times of months in f64 seconds would round
+        // the closed-form test's windows and the closed loop's reference.
+        let dt = b.t_ns.saturating_sub(a.t_ns) as f64 * 1e-9;
+        let local = Transfer::new(
+            Waypoint::new(0.0, 0.0, a.v),
+            Waypoint::new(dt, b.s_m - a.s_m, b.v),
+        );
+        let Ok(local) = local else {
             v.push(format!("{name}: transfer {i} has no duration"));
             continue;
         };
@@ -279,7 +286,7 @@ fn check_transfers(
             a_max: t.a_max,
             v_max: t.v_max,
         };
-        if let Err(e) = tr.check(t.law, &limits) {
+        if let Err(e) = local.check(t.law, &limits) {
             v.push(format!(
                 "{name}: transfer {i} ({:?}) infeasible: {e}",
                 t.law
@@ -288,15 +295,7 @@ fn check_transfers(
         if forward_only && t.law == Law::Toc {
             v.push(format!("{name}: transfer {i} may move backwards (TOC)"));
         }
-        // The closed loop in the transfer's own time and place (absolute
-        // times of hours would otherwise round the reference by more than
-        // the controller's dead band).
         let h = 1.0 / VERIFY_RATE_HZ;
-        let local = Transfer::new(
-            Waypoint::new(0.0, 0.0, from.v),
-            Waypoint::new(to.t - from.t, to.s - from.s, to.v),
-        );
-        let Ok(local) = local else { continue };
         let ctrl = Controller::new(
             &local.schedule(t.law, &limits),
             DiscreteToc::new(limits.a_max, h),
@@ -411,7 +410,7 @@ fn check_order(path: &PaperPath, plans: &[SheetPlan], v: &mut Vec<String>) {
             output_of.insert(p.id.job, p.output);
         }
     }
-    let mut by_output: HashMap<usize, Vec<&SheetPlan>> = HashMap::new();
+    let mut by_output: BTreeMap<usize, Vec<&SheetPlan>> = BTreeMap::new();
     for p in plans {
         by_output.entry(p.output).or_default().push(p);
     }

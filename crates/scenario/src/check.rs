@@ -47,6 +47,13 @@ pub fn check(scenario: &Scenario, path: &PaperPath) -> Vec<(String, String)> {
             ));
         }
     }
+    check_planner(&scenario.planner, &mut errors);
+    // Routes must avoid the failed modules (unknown ids are reported above).
+    let failed: Vec<usize> = d
+        .failed_modules
+        .iter()
+        .filter_map(|m| path.module(m))
+        .collect();
     let mut seen = std::collections::HashMap::new();
     for (j, job) in scenario.jobs.iter().enumerate() {
         if let Some(first) = seen.insert(job.id.as_str(), j) {
@@ -56,7 +63,7 @@ pub fn check(scenario: &Scenario, path: &PaperPath) -> Vec<(String, String)> {
                 format!("duplicate job id '{}' (first at jobs[{first}])", job.id),
             ));
         }
-        check_job(j, job, path, &mut errors);
+        check_job(j, job, path, &failed, &mut errors);
     }
     if scenario.jobs.is_empty() {
         errors.push(("jobs".into(), "a scenario needs at least one job".into()));
@@ -68,7 +75,41 @@ pub fn check(scenario: &Scenario, path: &PaperPath) -> Vec<(String, String)> {
 /// planner's integer nanoseconds would overflow.
 const MAX_RELEASE_MS: f64 = 1e12;
 
-fn check_job(j: usize, job: &Job, path: &PaperPath, errors: &mut Vec<(String, String)>) {
+/// Largest gap between sheets accepted, mm: a metre, several sheet lengths
+/// (more is a unit mistake, and would overflow the planner's times).
+const MAX_GAP_MM: f64 = 1000.0;
+
+/// Longest planning deadline accepted, µs (1000 s; 0 means none).
+const MAX_DEADLINE_US: u64 = 1_000_000_000;
+
+/// Most sheets accepted in one job (each is planned and kept in memory).
+const MAX_SHEETS: usize = 1_000_000;
+
+fn check_planner(p: &crate::spec::PlannerSection, errors: &mut Vec<(String, String)>) {
+    if !(p.min_gap_mm.is_finite() && (0.0..=MAX_GAP_MM).contains(&p.min_gap_mm)) {
+        errors.push((
+            "planner.min_gap_mm".into(),
+            format!("must be in [0, {MAX_GAP_MM}] mm, got {}", p.min_gap_mm),
+        ));
+    }
+    if p.deadline_us > MAX_DEADLINE_US {
+        errors.push((
+            "planner.deadline_us".into(),
+            format!(
+                "at most {MAX_DEADLINE_US} µs (1000 s; 0: no deadline), got {}",
+                p.deadline_us
+            ),
+        ));
+    }
+}
+
+fn check_job(
+    j: usize,
+    job: &Job,
+    path: &PaperPath,
+    failed: &[usize],
+    errors: &mut Vec<(String, String)>,
+) {
     let at = |f: &str| format!("jobs[{j}].{f}");
     if path.sheet_size(&job.sheet_size).is_none() {
         let known: Vec<&str> = path.sheet_sizes.iter().map(|s| s.name.as_str()).collect();
@@ -84,6 +125,12 @@ fn check_job(j: usize, job: &Job, path: &PaperPath, errors: &mut Vec<(String, St
     let n = job.sheets.count();
     if n == 0 {
         errors.push((at("sheets"), "a job needs at least one sheet".into()));
+    }
+    if n > MAX_SHEETS {
+        errors.push((
+            at("sheets"),
+            format!("{n} sheets; at most {MAX_SHEETS} in one job"),
+        ));
     }
     match &job.release {
         Release::At { t_ms } if !(t_ms.is_finite() && *t_ms >= 0.0) => {
@@ -159,15 +206,7 @@ fn check_job(j: usize, job: &Job, path: &PaperPath, errors: &mut Vec<(String, St
     if feeder.is_err() || output.is_err() {
         return;
     }
-    let mut kinds: Vec<(Ink, Option<Ink>)> = job
-        .sheets
-        .expand()
-        .iter()
-        .map(|s| (s.front, s.back))
-        .collect();
-    kinds.sort();
-    kinds.dedup();
-    for (front, back) in kinds {
+    for (front, back) in job.sheets.kinds() {
         let mut marks = vec![Mark {
             side: Side::Front,
             ink: front,
@@ -185,8 +224,26 @@ fn check_job(j: usize, job: &Job, path: &PaperPath, errors: &mut Vec<(String, St
         // A duplex sheet may get its two images in either order.
         let mut reversed = request.clone();
         reversed.marks.reverse();
-        if path.fastest_route(&request).is_none() && path.fastest_route(&reversed).is_none() {
+        let routes = |avoid: &[usize]| {
+            [&request, &reversed].iter().any(|r| {
+                let r = RouteRequest {
+                    avoid: avoid.to_vec(),
+                    ..(*r).clone()
+                };
+                path.fastest_route(&r).is_some()
+            })
+        };
+        if !routes(&[]) {
             errors.push((at("sheets"), no_route_reason(front, back, path)));
+        } else if !failed.is_empty() && !routes(failed) {
+            errors.push((
+                at("sheets"),
+                format!(
+                    "no route prints {} without the failed modules \
+                     (disturbances.failed_modules)",
+                    sides(front, back)
+                ),
+            ));
         }
     }
 }
@@ -219,11 +276,16 @@ fn endpoint(
     }
 }
 
-fn no_route_reason(front: Ink, back: Option<Ink>, path: &PaperPath) -> String {
-    let sides = match back {
+/// A kind of sheet in words: "front Mono, back Colour".
+fn sides(front: Ink, back: Option<Ink>) -> String {
+    match back {
         Some(b) => format!("front {front:?}, back {b:?}"),
         None => format!("front {front:?} (simplex)"),
-    };
+    }
+}
+
+fn no_route_reason(front: Ink, back: Option<Ink>, path: &PaperPath) -> String {
+    let sides = sides(front, back);
     let colour_engines = path
         .modules_where(|k| {
             matches!(

@@ -142,6 +142,18 @@ impl Sheets {
         }
     }
 
+    /// The kinds of sheet (front ink, back ink), each once, without
+    /// listing every sheet.
+    pub fn kinds(&self) -> Vec<(Ink, Option<Ink>)> {
+        let mut kinds: Vec<(Ink, Option<Ink>)> = match self {
+            Sheets::Uniform { front, back, .. } => vec![(*front, *back)],
+            Sheets::List(list) => list.iter().map(|s| (s.front, s.back)).collect(),
+        };
+        kinds.sort();
+        kinds.dedup();
+        kinds
+    }
+
     /// Number of sheets.
     pub fn count(&self) -> usize {
         match self {

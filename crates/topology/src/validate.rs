@@ -8,23 +8,61 @@ use std::collections::{HashMap, VecDeque};
 
 type Errors = Vec<TopologyError>;
 
-fn positive(errors: &mut Errors, path: String, what: &str, x: f64) {
+/// Longest length accepted (sheets, lanes), mm: a kilometre.
+const MAX_LENGTH_MM: f64 = 1e6;
+/// Longest duration accepted (image, dwell, switch, feed, transit), ms:
+/// about 2.8 hours.
+const MAX_DURATION_MS: f64 = 1e7;
+/// Speeds accepted (nips, process), m/s.
+const SPEED_MPS: (f64, f64) = (1e-3, 1e3);
+/// Accelerations accepted (nips), m/s².
+const ACCEL_MPS2: (f64, f64) = (1e-3, 1e6);
+// Within these ranges a route of thousands of modules takes under a
+// year, so the planner's integer nanoseconds (u64, 584 years) do not
+// overflow, whatever the fixture.
+
+fn positive(errors: &mut Errors, path: String, what: &str, x: f64, max: f64) {
     if !(x.is_finite() && x > 0.0) {
         push(
             errors,
             path,
             format!("{what} must be a finite number > 0, got {x}"),
         );
+    } else if x > max {
+        push(
+            errors,
+            path,
+            format!("{what} must be at most {max:e}, got {x}"),
+        );
     }
 }
 
-fn non_negative(errors: &mut Errors, path: String, what: &str, x: f64) {
+fn non_negative(errors: &mut Errors, path: String, what: &str, x: f64, max: f64) {
     if !(x.is_finite() && x >= 0.0) {
         push(
             errors,
             path,
             format!("{what} must be a finite number ≥ 0, got {x}"),
         );
+    } else if x > max {
+        push(
+            errors,
+            path,
+            format!("{what} must be at most {max:e}, got {x}"),
+        );
+    }
+}
+
+/// A finite number in `[lo, hi]` (and > 0).
+fn within(errors: &mut Errors, path: String, what: &str, x: f64, (lo, hi): (f64, f64)) {
+    if x.is_finite() && x > 0.0 && x < lo {
+        push(
+            errors,
+            path,
+            format!("{what} must be at least {lo:e}, got {x}"),
+        );
+    } else {
+        positive(errors, path, what, x, hi);
     }
 }
 
@@ -47,12 +85,14 @@ pub(crate) fn check_spec(spec: &FixtureSpec, errors: &mut Errors) {
             format!("sheet_sizes[{i}].length_mm"),
             "length_mm",
             s.length_mm,
+            MAX_LENGTH_MM,
         );
         positive(
             errors,
             format!("sheet_sizes[{i}].width_mm"),
             "width_mm",
             s.width_mm,
+            MAX_LENGTH_MM,
         );
     }
     if spec.modules.is_empty() {
@@ -96,6 +136,7 @@ fn check_kind(errors: &mut Errors, m: usize, module: &ModuleSpec) {
             at("feed_interval_ms"),
             "feed_interval_ms",
             *feed_interval_ms,
+            MAX_DURATION_MS,
         ),
         ModuleKind::Director { switch_time_ms, .. } => {
             non_negative(
@@ -103,6 +144,7 @@ fn check_kind(errors: &mut Errors, m: usize, module: &ModuleSpec) {
                 at("switch_time_ms"),
                 "switch_time_ms",
                 *switch_time_ms,
+                MAX_DURATION_MS,
             );
             if module.lanes.len() < 2 {
                 push(
@@ -112,21 +154,32 @@ fn check_kind(errors: &mut Errors, m: usize, module: &ModuleSpec) {
                 );
             }
         }
-        ModuleKind::Inverter { dwell_ms } => {
-            non_negative(errors, at("dwell_ms"), "dwell_ms", *dwell_ms)
-        }
+        ModuleKind::Inverter { dwell_ms } => non_negative(
+            errors,
+            at("dwell_ms"),
+            "dwell_ms",
+            *dwell_ms,
+            MAX_DURATION_MS,
+        ),
         ModuleKind::MarkingEngine {
             process_speed_mps,
             image_time_ms,
             ..
         } => {
-            positive(
+            within(
                 errors,
                 at("process_speed_mps"),
                 "process_speed_mps",
                 *process_speed_mps,
+                SPEED_MPS,
             );
-            non_negative(errors, at("image_time_ms"), "image_time_ms", *image_time_ms);
+            non_negative(
+                errors,
+                at("image_time_ms"),
+                "image_time_ms",
+                *image_time_ms,
+                MAX_DURATION_MS,
+            );
         }
         ModuleKind::Nip | ModuleKind::Output { .. } => {}
     }
@@ -203,7 +256,13 @@ fn check_lane_values(errors: &mut Errors, at: &str, lane: &LaneSpec) {
     }
     let length = match (lane.length_mm, &lane.path) {
         (Some(l), _) => {
-            positive(errors, format!("{at}.length_mm"), "length_mm", l);
+            positive(
+                errors,
+                format!("{at}.length_mm"),
+                "length_mm",
+                l,
+                MAX_LENGTH_MM,
+            );
             l
         }
         (None, Some(g)) => {
@@ -213,6 +272,12 @@ fn check_lane_values(errors: &mut Errors, at: &str, lane: &LaneSpec) {
                     errors,
                     format!("{at}.path"),
                     format!("path has length {l} mm; give a longer path or `length_mm`"),
+                );
+            } else if l > MAX_LENGTH_MM {
+                push(
+                    errors,
+                    format!("{at}.path"),
+                    format!("path has length {l} mm; at most {MAX_LENGTH_MM:e}"),
                 );
             }
             l
@@ -227,27 +292,47 @@ fn check_lane_values(errors: &mut Errors, at: &str, lane: &LaneSpec) {
         }
     };
     if let Some(t) = lane.transit_ms {
-        non_negative(errors, format!("{at}.transit_ms"), "transit_ms", t);
+        non_negative(
+            errors,
+            format!("{at}.transit_ms"),
+            "transit_ms",
+            t,
+            MAX_DURATION_MS,
+        );
     }
     if let Some(t) = lane.min_spacing_ms {
-        non_negative(errors, format!("{at}.min_spacing_ms"), "min_spacing_ms", t);
+        non_negative(
+            errors,
+            format!("{at}.min_spacing_ms"),
+            "min_spacing_ms",
+            t,
+            MAX_DURATION_MS,
+        );
     }
     for (k, nip) in lane.nips.iter().enumerate() {
         let np = format!("{at}.nips[{k}]");
-        positive(
+        within(
             errors,
             format!("{np}.a_max_mps2"),
             "a_max_mps2",
             nip.a_max_mps2,
+            ACCEL_MPS2,
         );
-        positive(
+        within(
             errors,
             format!("{np}.v_max_mps"),
             "v_max_mps",
             nip.v_max_mps,
+            SPEED_MPS,
         );
         if let Some(u) = nip.microstep_um {
-            positive(errors, format!("{np}.microstep_um"), "microstep_um", u);
+            positive(
+                errors,
+                format!("{np}.microstep_um"),
+                "microstep_um",
+                u,
+                MAX_LENGTH_MM * 1e3,
+            );
         }
         let inside = nip.at_mm.is_finite()
             && nip.at_mm >= 0.0

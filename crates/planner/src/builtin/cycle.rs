@@ -172,7 +172,7 @@ impl BuiltinPlanner<'_> {
         // (a coarser scan refined below its first success missed periods 3 %
         // shorter, and with the search after it, 5 % on the one-engine mono
         // duplex job). Past the deadline no further placement is tried.
-        let at = |k: u64| t_bound + t_bound * k / 100;
+        let at = |k: u64| t_bound.saturating_add(t_bound.saturating_mul(k) / 100);
         // With the rests after the last image too: without them the mixed
         // job places greedily at 3.425 s rather than 3.641 s, but its search
         // ends at the same period and the mixed job with the engines'
