@@ -479,3 +479,26 @@ fn the_binary_rejects_bad_pddl() {
     assert_eq!(run.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// A tick so long that the imported lanes pass the fixture limits (over a
+/// kilometre) is refused before anything is written.
+#[test]
+fn a_tick_too_long_for_the_fixture_limits_writes_nothing() {
+    let Some(dir) = ipc_dir() else { return };
+    let out = std::env::temp_dir().join(format!("paperpath-ipc-tick-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let run = Command::new(env!("CARGO_BIN_EXE_paperpath"))
+        .args(["import-ipc", "--tick-ms", "13"])
+        .arg(dir.join("etipp-4engine.pddl"))
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.contains("--tick-ms") && stderr.contains("at most"),
+        "{stderr}"
+    );
+    assert!(!out.exists(), "the import wrote files");
+}

@@ -109,6 +109,20 @@ pub fn run(args: &ImportArgs) -> Result<(), CliError> {
             .set_facing(&imported.facing)
             .map_err(|e| bad_pddl(path, e))?;
     }
+    // Nothing written unless the fixture validates: a tick of over ~12 ms
+    // makes lanes longer than the limits the planner's times allow.
+    if let Err(errors) = topology::PaperPath::build(&fixture.fixture) {
+        let first = errors.0.first();
+        return Err(CliError::flag(
+            "--tick-ms",
+            format!(
+                "at {} ms per tick the imported fixture is invalid: {}: {}",
+                args.tick_ms,
+                first.map_or("", |e| e.path.as_str()),
+                first.map_or("", |e| e.message.as_str())
+            ),
+        ));
+    }
     std::fs::create_dir_all(&args.output).map_err(|source| CliError::Write {
         path: args.output.clone(),
         source,

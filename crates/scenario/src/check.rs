@@ -179,7 +179,8 @@ fn check_job(
         } => start_ms + n.saturating_sub(1) as f64 * 60_000.0 / sheets_per_min,
         Release::Times(times) => times.iter().copied().fold(0.0, f64::max),
     };
-    if last_ms.is_finite() && last_ms > MAX_RELEASE_MS {
+    // Also an infinite or undefined last release (a vanishing rate).
+    if last_ms.is_nan() || last_ms > MAX_RELEASE_MS {
         errors.push((
             at("release"),
             format!(

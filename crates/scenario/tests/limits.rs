@@ -56,6 +56,12 @@ fn planner_values_out_of_range_are_reported_at_their_field() {
 }
 
 #[test]
+fn a_release_rate_so_low_that_releases_run_to_infinity_is_refused() {
+    let found = problems(SCENARIO, &["jobs[0].release=Rate(sheets_per_min: 1e-310)"]);
+    assert!(has(&found, "jobs[0].release", "at most"), "{found:?}");
+}
+
+#[test]
 fn a_job_of_billions_of_sheets_is_refused_without_listing_them() {
     let set = "jobs[0].sheets=Uniform(count: 4294967295, front: Mono)";
     let found = problems(SCENARIO, &[set]);

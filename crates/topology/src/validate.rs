@@ -17,9 +17,9 @@ const MAX_DURATION_MS: f64 = 1e7;
 const SPEED_MPS: (f64, f64) = (1e-3, 1e3);
 /// Accelerations accepted (nips), m/s².
 const ACCEL_MPS2: (f64, f64) = (1e-3, 1e6);
-// Within these ranges a route of thousands of modules takes under a
-// year, so the planner's integer nanoseconds (u64, 584 years) do not
-// overflow, whatever the fixture.
+// Within these ranges one lane takes at most 1e6 s (a kilometre at a
+// millimetre a second), so a route of thousands of lanes stays far inside
+// the planner's integer nanoseconds (u64: 584 years, 18 000 such lanes).
 
 fn positive(errors: &mut Errors, path: String, what: &str, x: f64, max: f64) {
     if !(x.is_finite() && x > 0.0) {
