@@ -132,6 +132,7 @@ fn check_job(
             format!("{n} sheets; at most {MAX_SHEETS} in one job"),
         ));
     }
+    let before = errors.len();
     match &job.release {
         Release::At { t_ms } if !(t_ms.is_finite() && *t_ms >= 0.0) => {
             errors.push((at("release.At.t_ms"), format!("must be ≥ 0, got {t_ms}")))
@@ -179,8 +180,9 @@ fn check_job(
         } => start_ms + n.saturating_sub(1) as f64 * 60_000.0 / sheets_per_min,
         Release::Times(times) => times.iter().copied().fold(0.0, f64::max),
     };
-    // Also an infinite or undefined last release (a vanishing rate).
-    if last_ms.is_nan() || last_ms > MAX_RELEASE_MS {
+    // Also an infinite or undefined last release (a vanishing rate), unless
+    // the release is reported wrong already.
+    if errors.len() == before && (last_ms.is_nan() || last_ms > MAX_RELEASE_MS) {
         errors.push((
             at("release"),
             format!(
