@@ -6,10 +6,10 @@
 
 mod common;
 
-use common::{Job, requests};
+use common::plan_job;
 use control::Law;
 use planner::verify::{stays, verify};
-use planner::{BuiltinPlanner, PlannerConfig, SheetPlan, SheetRequest, plan_stream};
+use planner::{SheetPlan, SheetRequest};
 use topology::{Ink, ModuleKind, PaperPath};
 
 fn fixture(name: &str) -> PaperPath {
@@ -18,18 +18,7 @@ fn fixture(name: &str) -> PaperPath {
 }
 
 fn plan(path: &PaperPath, sheets: Vec<(Ink, Option<Ink>)>) -> (Vec<SheetRequest>, Vec<SheetPlan>) {
-    let job = Job {
-        sheets,
-        start_ms: 0.0,
-        spacing_ms: 150.0,
-    };
-    let reqs = requests(&[job], 0.2794);
-    let mut planner = BuiltinPlanner::new(path, PlannerConfig::default());
-    let plans = plan_stream(&mut planner, &reqs)
-        .into_iter()
-        .map(|p| p.expect("every sheet planned"))
-        .collect();
-    (reqs, plans)
+    plan_job(path, sheets, 150.0)
 }
 
 /// From the lead's entry into an engine until the trail leaves it, the

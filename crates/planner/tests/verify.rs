@@ -3,9 +3,9 @@
 
 mod common;
 
-use common::{Job, requests};
+use common::plan_job;
 use planner::verify::verify;
-use planner::{BuiltinPlanner, PlannerConfig, SheetPlan, SheetRequest, plan_stream};
+use planner::{PlannerConfig, SheetPlan, SheetRequest};
 use topology::{Ink, PaperPath};
 
 fn parc() -> PaperPath {
@@ -15,23 +15,13 @@ fn parc() -> PaperPath {
 
 /// Four sheets (simplex and duplex) planned on the PARC fixture.
 fn planned(path: &PaperPath) -> (Vec<SheetRequest>, Vec<SheetPlan>) {
-    let job = Job {
-        sheets: vec![
-            (Ink::Mono, None),
-            (Ink::Colour, Some(Ink::Mono)),
-            (Ink::Mono, None),
-            (Ink::Mono, Some(Ink::Mono)),
-        ],
-        start_ms: 0.0,
-        spacing_ms: 100.0,
-    };
-    let reqs = requests(&[job], 0.2794);
-    let mut planner = BuiltinPlanner::new(path, PlannerConfig::default());
-    let plans = plan_stream(&mut planner, &reqs)
-        .into_iter()
-        .map(|p| p.expect("every sheet planned"))
-        .collect();
-    (reqs, plans)
+    let sheets = vec![
+        (Ink::Mono, None),
+        (Ink::Colour, Some(Ink::Mono)),
+        (Ink::Mono, None),
+        (Ink::Mono, Some(Ink::Mono)),
+    ];
+    plan_job(path, sheets, 100.0)
 }
 
 /// Requests and plans moved `d` ns later.

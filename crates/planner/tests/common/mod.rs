@@ -336,3 +336,24 @@ pub fn images_made(path: &PaperPath, p: &SheetPlan) -> bool {
     }
     made == p.marks
 }
+
+/// One job of `sheets` (Letter, released `spacing_ms` apart from 0) planned
+/// with the default configuration: the requests and every sheet's plan.
+pub fn plan_job(
+    path: &PaperPath,
+    sheets: Vec<(Ink, Option<Ink>)>,
+    spacing_ms: f64,
+) -> (Vec<SheetRequest>, Vec<SheetPlan>) {
+    let job = Job {
+        sheets,
+        start_ms: 0.0,
+        spacing_ms,
+    };
+    let reqs = requests(&[job], 0.2794);
+    let mut planner = planner::BuiltinPlanner::new(path, planner::PlannerConfig::default());
+    let plans = planner::plan_stream(&mut planner, &reqs)
+        .into_iter()
+        .map(|p| p.expect("every sheet planned"))
+        .collect();
+    (reqs, plans)
+}
