@@ -4,7 +4,10 @@
 //! 240 sheets all mono duplex or all mono simplex), each on four engines and
 //! on one (engines 2–4 failed), the four-to-one ratio, and planning time per
 //! sheet (p50, p99, max; the max includes a cycled job's cycle search).
-//! Also the mixed and duplex jobs turned over only on the return path (the
+//! Also the mixed job's sheets in an order that does not repeat (each
+//! block of 8 shuffled) and in a pattern of 16 (every other block's seventh
+//! sheet colour), which get no 8-sheet cycle, to show what the planner does
+//! without one. Also the mixed and duplex jobs turned over only on the return path (the
 //! engines' inverting exits failed), and the embedded default scenario
 //! (three overlapping jobs).
 //!
@@ -35,14 +38,70 @@ const MIXES: [(&str, Option<&str>); 3] = [
     ),
 ];
 
+/// The mixed job's 8 kinds, as in `scenarios/mixed-long.ron`.
+const KINDS: [&str; 8] = [
+    "(front: Mono)",
+    "(front: Colour)",
+    "(front: Mono, back: Mono)",
+    "(front: Colour, back: Mono)",
+    "(front: Mono)",
+    "(front: Colour, back: Colour)",
+    "(front: Mono)",
+    "(front: Mono, back: Colour)",
+];
+
+/// 240 sheets as a `--set` override: block `b` of 8 is `block(b)`.
+fn sheets(block: impl Fn(usize) -> Vec<&'static str>) -> String {
+    let list: Vec<&str> = (0..30).flat_map(block).collect();
+    format!("jobs[0].sheets=List([{}])", list.join(", "))
+}
+
+/// The mixed job with each block of 8 shuffled (a fixed xorshift stream):
+/// the same sheets per block, no repeating pattern.
+fn shuffled() -> String {
+    let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut next = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x
+    };
+    let blocks: Vec<Vec<&str>> = (0..30)
+        .map(|_| {
+            let mut b = KINDS.to_vec();
+            for i in (1..b.len()).rev() {
+                b.swap(i, (next() % (i as u64 + 1)) as usize);
+            }
+            b
+        })
+        .collect();
+    sheets(|k| blocks[k].clone())
+}
+
+/// The mixed job with the seventh sheet of every other block colour:
+/// a pattern of 16.
+fn pattern16() -> String {
+    sheets(|k| {
+        let mut b = KINDS.to_vec();
+        if k % 2 == 1 {
+            b[6] = "(front: Colour)";
+        }
+        b
+    })
+}
+
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let (shuffled, pattern16) = (shuffled(), pattern16());
+    let mut mixes: Vec<(&str, Option<&str>)> = MIXES.to_vec();
+    mixes.push(("mixed, shuffled", Some(&shuffled)));
+    mixes.push(("mixed, pattern of 16", Some(&pattern16)));
     let long = root.join("scenarios/mixed-long.ron");
     println!(
         "{:<26} {:>7} {:>9} {:>9} {:>6} {:>16} {:>9} {:>9} {:>11}  busiest",
         "job", "engines", "ppm", "bound", "%", "cycle", "p50 µs", "p99 µs", "max µs"
     );
-    for (name, sheets) in MIXES {
+    for (name, sheets) in mixes {
         let mut ppm = [0.0; 2];
         for (k, engines) in [4, 1].into_iter().enumerate() {
             let mut sets: Vec<&str> = sheets.into_iter().collect();

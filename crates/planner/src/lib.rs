@@ -68,7 +68,9 @@
 //!    in a modulo reservation table, each slot at its earliest fit
 //!    between its neighbours' tray times and never meeting its own copies one
 //!    period on; the period starts at the throughput bound's and grows by 1 %
-//!    steps until the placement succeeds. Then a depth-first search tries shorter periods, downwards
+//!    steps until the placement succeeds (within a fixed count of fits per
+//!    cycle size, so a 16-sheet pattern that places at no period gives up
+//!    after about 2 s rather than 6). Then a depth-first search tries shorter periods, downwards
 //!    from that one while they place (one step first, then 8 at a time,
 //!    halved at each period that does not place): it keeps
 //!    the slot orders and exit windows but backtracks over each slot's four
@@ -85,7 +87,10 @@
 //!    routes need (a duplex sheet's second pass meets the first passes of the
 //!    sheets fed after it) and the stream stalls for seconds; the cycle is a
 //!    steady state chosen with those passes in view. `PlannerConfig::cycles`
-//!    (scenario `planner.cycles`) turns it off.
+//!    (scenario `planner.cycles`) turns it off. A job whose kinds do not
+//!    repeat (or repeat only in a pattern of 16, which places no cycle) is
+//!    planned sheet by sheet: the mixed job's sheets shuffled within each
+//!    block of 8 run at 54 % of the bound (`cargo bench --bench plan_targets`).
 //! 7. **Replanning.** [`Planner::replan`] keeps the sheets already fed (and
 //!    those not yet fed whose job has a later page fed already: planned
 //!    again they could only follow it to the tray; reported unserved if

@@ -40,6 +40,12 @@ const ORIGIN: u64 = 1_000_000_000_000;
 /// Longest period tried: `T = T_bound · (1 + STEPS / 100)`.
 const STEPS: u64 = 64;
 
+/// Fits the greedy period scan of one cycle size may try: past it no
+/// longer period is tried (a 16-sheet pattern otherwise spent 5.9 s on its
+/// job's first sheet; the mixed job's scan takes 136 000). Counted, not
+/// timed, so the cycle is the same on every machine.
+const GREEDY_FITS: usize = 250_000;
+
 /// Candidates per slot considered for the cycle.
 const CANDIDATES: usize = 64;
 
@@ -178,8 +184,17 @@ impl BuiltinPlanner<'_> {
         // ends at the same period and the mixed job with the engines'
         // inverting exits failed loses 7 % (130.6 against 141.1 ppm, measured
         // before the candidates came quickest first over all feeders).
-        let greedy =
-            (0..=STEPS).find_map(|k| Some((k, self.place_cycle(&cands, at(k), deadline)?)));
+        let mut fits = GREEDY_FITS;
+        let mut greedy = None;
+        for k in 0..=STEPS {
+            if fits == 0 {
+                break;
+            }
+            if let Some(c) = self.place_cycle(&cands, at(k), deadline, &mut fits) {
+                greedy = Some((k, c));
+                break;
+            }
+        }
         // Then the depth-first search, downwards from just below it.
         let top = greedy.as_ref().map_or(STEPS + 1, |(k, _)| *k);
         let mut best = greedy.map(|(_, c)| c);
@@ -230,7 +245,7 @@ impl BuiltinPlanner<'_> {
                 .then(|| self.search_cycle(&plain, cycle.period, deadline))
                 .flatten()
         };
-        self.place_cycle(&plain, cycle.period, deadline)
+        self.place_cycle(&plain, cycle.period, deadline, &mut GREEDY_FITS.clone())
             .or_else(searched)
             .unwrap_or(cycle)
     }
@@ -285,17 +300,19 @@ impl BuiltinPlanner<'_> {
     }
 
     /// Places the slots in a modulo table of `period`, in page order from
-    /// some slot or else with the slowest kinds (duplex) first, or `None`.
+    /// some slot or else with the slowest kinds (duplex) first, or `None`;
+    /// each fit tried counts against `fits`, and none is tried past it.
     fn place_cycle(
         &self,
         cands: &[Vec<Arc<Candidate>>],
         period: u64,
         deadline: Deadline,
+        fits: &mut usize,
     ) -> Option<Cycle> {
         Self::orders(cands)
             .iter()
             .take_while(|_| !deadline.passed())
-            .find_map(|order| self.place_in_order(cands, period, order))
+            .find_map(|order| self.place_in_order(cands, period, order, fits))
     }
 
     /// Places slot after slot in `order`, each at its earliest fit that
@@ -306,6 +323,7 @@ impl BuiltinPlanner<'_> {
         cands: &[Vec<Arc<Candidate>>],
         period: u64,
         order: &[usize],
+        fits: &mut usize,
     ) -> Option<Cycle> {
         let m = cands.len();
         let mut table = self.reservations.emptied();
@@ -318,6 +336,7 @@ impl BuiltinPlanner<'_> {
                 // Finishing after the best so far it would be skipped: the
                 // fit gives up there.
                 let tray_max = best.as_ref().map_or(u64::MAX, |b| b.0);
+                *fits = fits.checked_sub(1)?;
                 let Some((done, shifts)) = layout.fit(&table, c, (lo, hi), tray_max) else {
                     continue;
                 };
@@ -403,16 +422,19 @@ impl BuiltinPlanner<'_> {
         let deadline = Deadline::start(self.config.deadline);
         // Longer cycles leave more room to alternate engines and routes.
         let mut best: Option<(f64, Cycle)> = None;
+        let mut tried = Vec::new();
         for slots in [4_usize, 8] {
             let m = p * slots.div_ceil(p);
+            // A pattern of more than 4 sheets gives the same size twice.
+            if tried.contains(&m) {
+                continue;
+            }
+            tried.push(m);
             // Done once a cycle runs at the bound.
             let at_bound = best
                 .as_ref()
                 .is_some_and(|(r, _)| *r <= per_sheet * 1.000_001);
-            if job.len() < 2 * m
-                || at_bound
-                || best.as_ref().is_some_and(|(_, c)| c.slots.len() == m)
-            {
+            if job.len() < 2 * m || at_bound {
                 continue;
             }
             let t_bound = (m as f64 * per_sheet) as u64;

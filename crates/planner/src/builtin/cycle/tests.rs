@@ -72,7 +72,11 @@ fn the_search_places_a_duplex_cycle_where_the_greedy_cannot() {
         .map(|k| t_bound + t_bound * k / 100)
         .find(|&t| planner.search_cycle(&cands, t, deadline).is_some())
         .expect("the search places a cycle");
-    assert!(planner.place_cycle(&cands, period, deadline).is_none());
+    assert!(
+        planner
+            .place_cycle(&cands, period, deadline, &mut usize::MAX.clone())
+            .is_none()
+    );
     let cycle = planner
         .search_cycle(&cands, period, deadline)
         .expect("the search places the cycle");
@@ -104,4 +108,52 @@ fn the_search_places_a_duplex_cycle_where_the_greedy_cannot() {
             }
         }
     }
+}
+
+/// The greedy placement counts every fit it tries against its budget and
+/// tries none past it: with exactly the fits a successful placement used it
+/// places the same cycle, with one fewer it gives up with the budget spent.
+#[test]
+fn the_greedy_placement_tries_no_fit_past_its_budget() {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let mark = |side, ink| Mark { side, ink };
+    let reqs = job(
+        0,
+        4,
+        0,
+        &[mark(Side::Front, Ink::Mono), mark(Side::Back, Ink::Mono)],
+    );
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let output = planner.allowed_outputs(&reqs[0])[0];
+    let cands: Vec<_> = reqs
+        .iter()
+        .map(|r| planner.candidates(r, output).into_iter().take(64).collect())
+        .collect();
+    let deadline = super::Deadline::start(None);
+    // A period long enough for the greedy placement to succeed.
+    let period = 30_000_000_000;
+    let mut fits = usize::MAX;
+    let cycle = planner
+        .place_cycle(&cands, period, deadline, &mut fits)
+        .expect("a long period places greedily");
+    let used = usize::MAX - fits;
+    assert!(used >= 4, "one fit per slot at least, {used} counted");
+    let mut exact = used;
+    let again = planner.place_cycle(&cands, period, deadline, &mut exact);
+    assert_eq!(exact, 0);
+    let slots = |c: &super::Cycle| {
+        c.slots
+            .iter()
+            .map(|(_, rel)| rel.clone())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(again.as_ref().map(slots), Some(slots(&cycle)));
+    let mut short = used - 1;
+    assert!(
+        planner
+            .place_cycle(&cands, period, deadline, &mut short)
+            .is_none()
+    );
+    assert_eq!(short, 0);
 }
