@@ -115,6 +115,14 @@ pub enum Sheets {
     },
     /// Sheet by sheet.
     List(Vec<SheetSpec>),
+    /// A pattern of sheets, `times` over: `Repeat(times: 30, sheets:
+    /// [(front: Mono), (front: Colour)])` is 60 sheets, mono and colour in turn.
+    Repeat {
+        /// How many times the pattern runs.
+        times: u32,
+        /// The pattern, sheet by sheet.
+        sheets: Vec<SheetSpec>,
+    },
 }
 
 /// One sheet: the ink of each printed side.
@@ -139,6 +147,7 @@ impl Sheets {
                 })
                 .collect(),
             Sheets::List(list) => list.clone(),
+            Sheets::Repeat { times, sheets } => (0..*times).flat_map(|_| sheets.clone()).collect(),
         }
     }
 
@@ -147,7 +156,9 @@ impl Sheets {
     pub fn kinds(&self) -> Vec<(Ink, Option<Ink>)> {
         let mut kinds: Vec<(Ink, Option<Ink>)> = match self {
             Sheets::Uniform { front, back, .. } => vec![(*front, *back)],
-            Sheets::List(list) => list.iter().map(|s| (s.front, s.back)).collect(),
+            Sheets::List(list) | Sheets::Repeat { sheets: list, .. } => {
+                list.iter().map(|s| (s.front, s.back)).collect()
+            }
         };
         kinds.sort();
         kinds.dedup();
@@ -159,6 +170,7 @@ impl Sheets {
         match self {
             Sheets::Uniform { count, .. } => *count as usize,
             Sheets::List(list) => list.len(),
+            Sheets::Repeat { times, sheets } => (*times as usize).saturating_mul(sheets.len()),
         }
     }
 }

@@ -4,6 +4,7 @@
 
 use scenario::{ErrorKind, Override, load_str};
 use std::path::Path;
+use topology::Ink;
 
 const SCENARIO: &str = r#"Scenario(
     name: "s",
@@ -66,6 +67,52 @@ fn a_job_of_billions_of_sheets_is_refused_without_listing_them() {
     let set = "jobs[0].sheets=Uniform(count: 4294967295, front: Mono)";
     let found = problems(SCENARIO, &[set]);
     assert!(has(&found, "jobs[0].sheets", "at most"), "{found:?}");
+}
+
+#[test]
+fn a_pattern_repeated_past_the_sheet_limit_is_refused_without_listing_it() {
+    let set = "jobs[0].sheets=Repeat(times: 4294967295, sheets: [(front: Mono), (front: Colour)])";
+    let found = problems(SCENARIO, &[set]);
+    assert!(
+        has(&found, "jobs[0].sheets", "8589934590 sheets"),
+        "{found:?}"
+    );
+    for empty in [
+        "Repeat(times: 0, sheets: [(front: Mono)])",
+        "Repeat(times: 3, sheets: [])",
+    ] {
+        let found = problems(SCENARIO, &[&format!("jobs[0].sheets={empty}")]);
+        assert!(
+            has(&found, "jobs[0].sheets", "at least one sheet"),
+            "{found:?}"
+        );
+    }
+}
+
+#[test]
+fn a_repeated_pattern_is_its_sheets_in_turn() {
+    let set =
+        "jobs[0].sheets=Repeat(times: 3, sheets: [(front: Mono), (front: Colour, back: Mono)])";
+    let o = [Override::parse(set).unwrap()];
+    let Ok(scenario::Document::Scenario(s)) = load_str(Path::new("t.ron"), SCENARIO, &o) else {
+        panic!("loads");
+    };
+    let sheets = &s.scenario.jobs[0].sheets;
+    let all = sheets.expand();
+    assert_eq!(sheets.count(), 6);
+    assert_eq!(all.len(), 6);
+    for (i, sheet) in all.iter().enumerate() {
+        let want = if i % 2 == 0 {
+            (Ink::Mono, None)
+        } else {
+            (Ink::Colour, Some(Ink::Mono))
+        };
+        assert_eq!((sheet.front, sheet.back), want, "sheet {i}");
+    }
+    assert_eq!(
+        sheets.kinds(),
+        vec![(Ink::Mono, None), (Ink::Colour, Some(Ink::Mono))]
+    );
 }
 
 #[test]
