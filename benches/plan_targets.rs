@@ -5,9 +5,9 @@
 //! on one (engines 2–4 failed), the four-to-one ratio, and planning time per
 //! sheet (p50, p99, max; the max includes a cycled job's cycle search).
 //! Also the mixed job's sheets in an order that does not repeat (each
-//! block of 8 shuffled) and in a pattern of 16 (every other block's seventh
-//! sheet colour), which get no 8-sheet cycle, to show what the planner does
-//! without one. Also the mixed and duplex jobs turned over only on the return path (the
+//! block of 8 shuffled), planned sheet by sheet, and in a pattern of 16
+//! (every other block's seventh sheet colour), which repeats only up to
+//! inks and goes on a cycle of its covering pattern of 8. Also the mixed and duplex jobs turned over only on the return path (the
 //! engines' inverting exits failed), and the embedded default scenario
 //! (three overlapping jobs).
 //!

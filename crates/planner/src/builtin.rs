@@ -290,10 +290,19 @@ impl<'p> BuiltinPlanner<'p> {
         let seg = |j: usize| c.shape.buffers.iter().filter(|&&b| b < j).count();
         let waypoints = c.shape.port_waypoints(|j| shifts[seg(j)]);
         let transfers = c.shape.transfer_checks();
+        // The sheet's own inks: a cycle's slot may print mono where its
+        // candidate was chosen for colour (the same engines and holds).
+        let mut route = c.route.clone();
+        for (_, m) in &mut route.marks {
+            if let Some(w) = r.marks.iter().find(|w| w.side == m.side) {
+                m.ink = w.ink;
+            }
+        }
+        let marks = route.marks.iter().map(|(_, m)| *m).collect();
         let plan = SheetPlan {
             id: r.id,
-            route: c.route.clone(),
-            marks: c.marks.clone(),
+            route,
+            marks,
             engines: c.engines.clone(),
             output: c.output,
             waypoints,

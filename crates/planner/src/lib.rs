@@ -87,10 +87,15 @@
 //!    routes need (a duplex sheet's second pass meets the first passes of the
 //!    sheets fed after it) and the stream stalls for seconds; the cycle is a
 //!    steady state chosen with those passes in view. `PlannerConfig::cycles`
-//!    (scenario `planner.cycles`) turns it off. A job whose kinds do not
-//!    repeat (or repeat only in a pattern of 16, which places no cycle) is
-//!    planned sheet by sheet: the mixed job's sheets shuffled within each
-//!    block of 8 run at 54 % of the bound (`cargo bench --bench plan_targets`).
+//!    (scenario `planner.cycles`) turns it off. When the kinds repeat only
+//!    up to inks with a period of at most 8 (a page mono in one block,
+//!    colour in the next), the planner also tries a cycle on the covering
+//!    pattern, each slot with the most capable ink of its pages (a colour
+//!    engine prints mono with the same holds), the shortest such pattern
+//!    that keeps 95 % of the job's bound; the shorter period per sheet wins.
+//!    A job whose kinds do not repeat is planned sheet by sheet: the mixed
+//!    job's sheets shuffled within each block of 8 run at 54 % of the bound
+//!    (`cargo bench --bench plan_targets`).
 //! 7. **Replanning.** [`Planner::replan`] keeps the sheets already fed (and
 //!    those not yet fed whose job has a later page fed already: planned
 //!    again they could only follow it to the tray; reported unserved if

@@ -22,6 +22,7 @@
 //! (still against the real reservations, so nothing is ever double-booked).
 
 mod anchor;
+mod kinds;
 mod layout;
 mod search;
 #[cfg(test)]
@@ -120,13 +121,6 @@ impl Cycle {
             .map(|&x| u64::try_from(feed0 + x).ok())
             .collect()
     }
-}
-
-/// The smallest period `p ≤ 16` with which the kinds of `sheets` repeat.
-pub(super) fn pattern(sheets: &[SheetRequest]) -> Option<usize> {
-    let kind = |r: &SheetRequest| (r.marks.clone(), r.feeder, r.output, r.length_m.to_bits());
-    (1..=16.min(sheets.len() / 2))
-        .find(|&p| (p..sheets.len()).all(|i| kind(&sheets[i]) == kind(&sheets[i - p])))
 }
 
 impl BuiltinPlanner<'_> {
@@ -365,7 +359,7 @@ impl BuiltinPlanner<'_> {
         let cycle = self.cycles.get(&r.id.job)?;
         let (j, _) = cycle.slot(r.id.page)?;
         let c = Arc::clone(&cycle.slots[j].0);
-        if !self.allowed_outputs(r).contains(&c.output) {
+        if !self.allowed_outputs(r).contains(&c.output) || !kinds::serves(&c.marks, &r.marks) {
             return None;
         }
         let order = self
@@ -405,7 +399,6 @@ impl BuiltinPlanner<'_> {
     /// printer to itself: when the kinds of these sheets repeat, plans them
     /// on a cycle (modulo scheduling; see the crate docs) instead of sheet by sheet.
     pub fn anticipate(&mut self, job: &[SheetRequest]) {
-        let Some(p) = pattern(job) else { return };
         let start = job[0].id.page;
         if !job.iter().enumerate().all(|(i, r)| r.id.page == start + i) {
             return;
@@ -413,15 +406,48 @@ impl BuiltinPlanner<'_> {
         let Some(&output) = self.allowed_outputs(&job[0]).first() else {
             return;
         };
+        let deadline = Deadline::start(self.config.deadline);
+        // The pattern of kinds, and one of at most 8 up to inks (see
+        // [`kinds`]) when the kinds repeat with none or a longer one: the
+        // shorter period per sheet wins.
+        let mut best: Option<(f64, Cycle)> = None;
+        for kinds in self.slot_kinds(job) {
+            self.cycle_on(job, &kinds, output, deadline, &mut best);
+        }
+        if let Some((_, mut c)) = best {
+            // Anchor the grid so that no sheet of the first cycle is due
+            // before its release (a duplex slot is fed before slot 0).
+            let base = (0..c.slots.len())
+                .map(|j| job[j].release_ns as i64 - c.slots[j].1[0])
+                .max();
+            c.base = base;
+            c.start = start;
+            self.cycles.insert(job[0].id.job, c);
+        }
+    }
+
+    /// The cycles of 4 and 8 slots or more (multiples of the pattern) for
+    /// `job` on the slot kinds `kinds`: `best` (period per sheet, cycle)
+    /// becomes the one with the shorter period per sheet.
+    fn cycle_on(
+        &mut self,
+        job: &[SheetRequest],
+        kinds: &[SheetRequest],
+        output: ModuleIx,
+        deadline: Deadline,
+        best: &mut Option<(f64, Cycle)>,
+    ) {
+        // The job as its cycle prints it (itself when its kinds repeat
+        // exactly): slot j of a cycle is its j-th sheet, with its slot's inks.
+        let p = kinds.len();
+        let printed = kinds::printed(job, kinds);
         let bound =
-            crate::bound::throughput_bound(self.path, job, self.config.min_gap_m, &self.avoid);
+            crate::bound::throughput_bound(self.path, &printed, self.config.min_gap_m, &self.avoid);
         if !(bound.sheets_per_min.is_finite() && bound.sheets_per_min > 0.0) {
             return;
         }
         let per_sheet = 60e9 / bound.sheets_per_min;
-        let deadline = Deadline::start(self.config.deadline);
         // Longer cycles leave more room to alternate engines and routes.
-        let mut best: Option<(f64, Cycle)> = None;
         let mut tried = Vec::new();
         for slots in [4_usize, 8] {
             let m = p * slots.div_ceil(p);
@@ -438,22 +464,12 @@ impl BuiltinPlanner<'_> {
                 continue;
             }
             let t_bound = (m as f64 * per_sheet) as u64;
-            if let Some(c) = self.find_cycle(&job[..m], output, t_bound, deadline) {
+            if let Some(c) = self.find_cycle(&printed[..m], output, t_bound, deadline) {
                 let rate = c.period as f64 / m as f64;
                 if best.as_ref().is_none_or(|(r, _)| rate < *r) {
-                    best = Some((rate, c));
+                    *best = Some((rate, c));
                 }
             }
-        }
-        if let Some((_, mut c)) = best {
-            // Anchor the grid so that no sheet of the first cycle is due
-            // before its release (a duplex slot is fed before slot 0).
-            let base = (0..c.slots.len())
-                .map(|j| job[j].release_ns as i64 - c.slots[j].1[0])
-                .max();
-            c.base = base;
-            c.start = start;
-            self.cycles.insert(job[0].id.job, c);
         }
     }
 }
