@@ -135,6 +135,11 @@ fn malformed_rows_name_their_line() {
             ":2:",
         ),
         ("missing column", "t0,s0,v0,tf,sf,vf\n0,0,0,1,1,1\n", ":1:"),
+        (
+            "duplicate column",
+            "t0,s0,v0,tf,sf,vf,a_max,t0\n0,0,0,1,1,1,1,5\n",
+            ":1:",
+        ),
         ("empty", "", ":1:"),
     ];
     for (what, text, at) in cases {

@@ -20,9 +20,16 @@ use std::path::PathBuf;
     propagate_version = true
 )]
 #[command(after_help = "Examples:\n  \
+paperpath run                                   plan the embedded default scenario\n  \
+paperpath plan scenarios/mixed-long.ron --json  plan a scenario, JSON for scripts\n  \
+paperpath check scenarios/default.ron           validate a file, every problem located\n  \
+paperpath draw fixtures/parc-hypermodular.ron -o parc.svg\n  \
+paperpath import-ipc DOMAIN.pddl PROBLEM.pddl -o out/\n  \
 paperpath transfer --from 0,0,0.25 --to 0.18,0.10,1.0 --amax 10 --law caif\n  \
 paperpath feasibility --input pairs.csv --format jsonl\n  \
 paperpath regions --ds 0.1 --amax 10 --dt 0.05,0.1,0.15 -o regions.svg\n\n\
+Each subcommand's --help has its own examples. The scenario format is\n\
+documented in scenarios/README.md.\n\n\
 Exit status: 0 success, 2 bad input, 1 runtime failure.")]
 pub struct Cli {
     /// What to do.
@@ -56,6 +63,11 @@ t0,s0,v0,tf,sf,vf,a_max,v_max\n  0,0,0.25,0.18,0.10,1.0,10,\n  0,0,1,0.2,0.2,1,5
     /// For a module of length DS and acceleration limit A, draws for every
     /// duration in LIST the boundary of the set of (v0, vf) pairs that the
     /// TOC, CAIF and forward laws can serve.
+    #[command(
+        after_help = "Example (the paper's Fig. 8: a 0.1 m module at 10 m/s²):\n  \
+paperpath regions --ds 0.1 --amax 10 --dt 0.05,0.1,0.15 -o regions.svg\n  \
+paperpath regions --ds 0.14 --amax 10 --dt 0.1,0.2 --vmax 1.5 -o capped.svg"
+    )]
     Regions(RegionsArgs),
     /// Validate a fixture or scenario file and summarise it.
     ///
@@ -69,6 +81,14 @@ paperpath check scenarios/default.ron --set 'jobs[0].sheets=Uniform(count: 40, f
     )]
     Check(crate::cmd_check::CheckArgs),
     /// Draw a fixture's paper path to scale (SVG).
+    ///
+    /// Modules, lanes with their nips, ports and sensors, marking engines
+    /// and inverters; a scenario draws its fixture.
+    #[command(
+        after_help = "Examples:\n  paperpath draw fixtures/parc-hypermodular.ron -o parc.svg\n  \
+paperpath draw scenarios/default.ron -o default.svg\n  \
+paperpath draw fixtures/ipc/etipp-4engine.ron -o etipp.svg"
+    )]
     Draw(crate::cmd_draw::DrawArgs),
     /// Route and schedule every sheet of a scenario (no simulation).
     ///

@@ -138,9 +138,12 @@ impl Columns {
                 format!("header lacks column '{want}' (need {})", REQUIRED.join(","))
             })?;
         }
-        for n in &names {
+        for (i, n) in names.iter().enumerate() {
             if !REQUIRED.contains(n) && *n != "v_max" {
                 return Err(format!("unknown column '{n}' in header"));
+            }
+            if names[..i].contains(n) {
+                return Err(format!("column '{n}' appears twice in the header"));
             }
         }
         Ok(Columns {

@@ -54,8 +54,13 @@ pub fn run(args: &TransferArgs) -> Result<(), CliError> {
     let samples_needed = transfer.dt() * args.rate;
     if samples_needed > MAX_SAMPLES {
         return Err(CliError::flag(
-            "--rate",
-            format!("{samples_needed:.0} samples over the transfer; at most {MAX_SAMPLES:.0}"),
+            "--from/--to, --rate",
+            format!(
+                "the transfer lasts {:.6} s: at {} Hz that is {samples_needed:.0} samples, at most \
+                 {MAX_SAMPLES:.0} (shorten the transfer or lower --rate)",
+                transfer.dt(),
+                args.rate
+            ),
         ));
     }
     let assessment = Assessment::new(transfer, limits);
@@ -234,6 +239,7 @@ fn human(r: &TransferJson, a: &Assessment) -> String {
         }
     );
     match a.caif.switch {
+        _ if !a.feasible(Law::Caif) => {}
         Some((on, off)) => {
             let _ = writeln!(o, "  CAIF switch t'_0 = {on:.6} s, t'_f = {off:.6} s");
         }
@@ -241,11 +247,13 @@ fn human(r: &TransferJson, a: &Assessment) -> String {
             let _ = writeln!(o, "  CAIF switch: none (v0 = vf)");
         }
     }
-    let _ = writeln!(
-        o,
-        "  forward cruise {:.6} m/s, ramps end {:.6} s / start {:.6} s",
-        a.forward.v_cruise, a.forward.t_ramp1_end, a.forward.t_ramp2_start
-    );
+    if a.feasible(Law::Forward) {
+        let _ = writeln!(
+            o,
+            "  forward cruise {:.6} m/s, ramps end {:.6} s / start {:.6} s",
+            a.forward.v_cruise, a.forward.t_ramp1_end, a.forward.t_ramp2_start
+        );
+    }
     let s = &r.simulated;
     let _ = writeln!(
         o,
@@ -254,9 +262,16 @@ fn human(r: &TransferJson, a: &Assessment) -> String {
     );
     let _ = writeln!(
         o,
-        "  final error  s = {:e} m, v = {:e} m/s",
+        "  final error  s = {:.3e} m, v = {:.3e} m/s",
         s.final_error.s, s.final_error.v
     );
+    if !r.feasible {
+        let _ = writeln!(
+            o,
+            "  ({} is infeasible for this transfer: the simulation shows how far it misses)",
+            r.law
+        );
+    }
     let _ = writeln!(
         o,
         "  speed        [{:.6}, {:.6}] m/s",
