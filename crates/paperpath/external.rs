@@ -351,8 +351,13 @@ impl<'p> ExternalPlanner<'p> {
         let laws = |m: usize| self.config.law(m);
         let shape = Shape::new(path, &route, r.length_m, &laws, self.config.forward_only)
             .ok_or("paperpath cannot time this route: its speed limits clash (an engine's process speed out of reach of the nips around it)")?;
-        if !(reply.feed_s.is_finite() && reply.feed_s >= 0.0) {
-            return Err(format!("feed_s {} is not a time ≥ 0", reply.feed_s));
+        // At most 1e9 s (as a release, 1e12 ms): later times would overflow
+        // the planner's u64 nanoseconds once a route's time is added.
+        if !(reply.feed_s.is_finite() && (0.0..=1e9).contains(&reply.feed_s)) {
+            return Err(format!(
+                "feed_s {} is not a time in [0, 1e9] s",
+                reply.feed_s
+            ));
         }
         let feed_ns = (reply.feed_s * 1e9).round() as u64;
         if feed_ns < earliest_ns {

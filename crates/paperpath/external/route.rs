@@ -17,6 +17,15 @@ pub(super) fn lanes_through(path: &PaperPath, modules: &[String]) -> Result<Vec<
     if ms.is_empty() {
         return Err("the route is empty".into());
     }
+    // A route crosses each lane at most once in practice; far more modules
+    // than lanes is a loop, refused before the search (and not echoed).
+    if ms.len() > 2 * path.lanes.len() {
+        return Err(format!(
+            "the route lists {} modules; the printer has {} lanes",
+            ms.len(),
+            path.lanes.len()
+        ));
+    }
     let mut found: Vec<Vec<usize>> = Vec::new();
     let mut stack: Vec<Vec<usize>> = path.modules[ms[0]]
         .lanes
@@ -44,11 +53,20 @@ pub(super) fn lanes_through(path: &PaperPath, modules: &[String]) -> Result<Vec<
         }
     }
     match found.len() {
-        1 => Ok(found.remove(0)),
-        0 => Err(format!(
-            "no chain of lanes from a feeder to a tray crosses the modules {modules:?} in this order"
+        n if n > 1 => {
+            Err("the modules name more than one chain of lanes: give \"lanes\" instead".into())
+        }
+        // Out of budget, one chain found is not proved the only one.
+        _ if budget == 0 => Err(format!(
+            "the search for the one chain of lanes through the {} modules ran out of budget: \
+             give \"lanes\" instead",
+            modules.len()
         )),
-        _ => Err("the modules name more than one chain of lanes: give \"lanes\" instead".into()),
+        0 => Err(format!(
+            "no chain of lanes from a feeder to a tray crosses the modules {} in this order",
+            super::link::clip(&format!("{modules:?}"))
+        )),
+        _ => Ok(found.remove(0)),
     }
 }
 

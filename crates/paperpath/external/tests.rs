@@ -248,6 +248,17 @@ fn answers_that_are_not_real_plans_are_errors() {
             "no chain of lanes",
         ),
         (
+            format!("{{\"type\":\"plan\",{ok},\"feed_s\":18446744070}}"),
+            "not a time in [0, 1e9] s",
+        ),
+        (
+            format!(
+                "{{\"type\":\"plan\",\"modules\":[{}],\"feed_s\":0}}",
+                vec!["\"feeder\""; 100].join(",")
+            ),
+            "the route lists 100 modules",
+        ),
+        (
             "{\"type\":\"ready\",\"protocol\":1}".into(),
             "expected plan or no_route",
         ),
@@ -297,4 +308,40 @@ fn online_order_keeps_pages_in_order() {
     let order = online_order(&requests);
     let at = |i: usize| order.iter().position(|&k| k == i).unwrap();
     assert!(at(0) < at(1));
+}
+
+#[cfg(unix)]
+#[test]
+fn answers_too_long_or_not_utf8_are_errors() {
+    let e = failure("read l; printf '\\377\\376\\n'; sleep 5");
+    assert!(e.contains("answer to hello is not UTF-8"), "{e}");
+    let e = failure("read l; head -c 17000000 /dev/zero | tr '\\0' a; sleep 5");
+    assert!(e.contains("a line of more than 16 MiB"), "{e}");
+}
+
+/// A planner the shell forked (not exec'd) is killed with it: nothing of
+/// the child's process group outlives the link.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_stalled_planner_is_killed_with_its_whole_process_group() {
+    let pid_file = std::env::temp_dir().join(format!("pp-pgroup-{}", std::process::id()));
+    let command = format!(
+        "read l; sh -c 'echo $$ > {}; exec sleep 30' & wait",
+        pid_file.display()
+    );
+    let e = failure(&command);
+    assert!(e.contains("no answer to hello"), "{e}");
+    let pid = std::fs::read_to_string(&pid_file).expect("the grandchild wrote its pid");
+    std::fs::remove_file(&pid_file).ok();
+    let proc_dir = Path::new("/proc").join(pid.trim());
+    let gone = (0..200).any(|_| {
+        // Gone, or a zombie not yet reaped by init.
+        let state = std::fs::read_to_string(proc_dir.join("stat")).unwrap_or_default();
+        let alive = !state.is_empty() && !state.contains(") Z");
+        if alive {
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        !alive
+    });
+    assert!(gone, "process {} outlived the link", pid.trim());
 }

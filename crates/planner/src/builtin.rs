@@ -122,6 +122,21 @@ impl<'p> BuiltinPlanner<'p> {
         !self.allowed_outputs(request).is_empty()
     }
 
+    /// Whether some route and shape serves `request` at all (ignoring what
+    /// is committed): a route that makes its images and reaches an output,
+    /// on which every transfer passes its law's closed-form test. A kind of
+    /// sheet that fails it can never be planned (for instance on a fixture
+    /// whose lanes are too short for the sheet's speed changes).
+    pub fn servable(&mut self, request: &SheetRequest) -> bool {
+        let outputs = match request.output {
+            Some(o) => vec![o],
+            None => self.outputs(),
+        };
+        outputs
+            .into_iter()
+            .any(|o| !self.candidates_with(request, o, false).is_empty())
+    }
+
     fn allowed_outputs(&self, r: &SheetRequest) -> Vec<ModuleIx> {
         let job = r.id.job;
         if let Some(&o) = self.job_output.get(&job) {
@@ -129,14 +144,20 @@ impl<'p> BuiltinPlanner<'p> {
         }
         let free = |o: &ModuleIx| self.lock.get(o).is_none_or(|&j| j == job);
         match r.output {
-            Some(o) => [o].into_iter().filter(free).collect(),
+            Some(o) if !self.avoid.contains(&o) => [o].into_iter().filter(free).collect(),
+            Some(_) => Vec::new(),
             None => self.outputs().into_iter().filter(free).collect(),
         }
     }
 
+    /// The outputs not failed (`PlannerConfig::avoid`): a sheet waits for
+    /// a working one rather than being planned towards one it cannot reach.
     fn outputs(&self) -> Vec<ModuleIx> {
-        self.path
-            .modules_where(|k| matches!(k, ModuleKind::Output { .. }))
+        let mut out = self
+            .path
+            .modules_where(|k| matches!(k, ModuleKind::Output { .. }));
+        out.retain(|o| !self.avoid.contains(o));
+        out
     }
 
     fn feeders(&self, r: &SheetRequest) -> Vec<Option<ModuleIx>> {
