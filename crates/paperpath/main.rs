@@ -46,6 +46,7 @@ mod jobs;
 mod output;
 mod pddl_plan;
 mod plan_chart;
+mod plan_report;
 mod regions;
 
 use clap::Parser;

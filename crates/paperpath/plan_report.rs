@@ -1,0 +1,325 @@
+//! The report of `paperpath plan`: one JSON object (`--json`, fields in
+//! README.md) and its human-readable form.
+
+use crate::cmd_plan::Outcome;
+use planner::SheetPlan;
+use scenario::LoadedScenario;
+use serde::Serialize;
+use std::fmt::Write as _;
+
+#[derive(Serialize)]
+pub struct Quantiles {
+    pub p50: f64,
+    pub p99: f64,
+    pub max: f64,
+    pub total: f64,
+}
+
+#[derive(Serialize)]
+pub struct SheetJson {
+    pub job: String,
+    pub page: usize,
+    pub route: Vec<String>,
+    pub engines: Vec<String>,
+    pub output: String,
+    pub feed_s: f64,
+    pub done_s: f64,
+    pub waypoints: Vec<[f64; 3]>,
+    pub law: Vec<&'static str>,
+    pub fallback: bool,
+}
+
+#[derive(Serialize)]
+pub struct CycleJson {
+    pub job: String,
+    pub sheets: usize,
+    pub period_s: f64,
+    pub ppm: f64,
+    /// The job's first page planned on the cycle (0-based, as `per_sheet`'s
+    /// `page`): 0, or where the job came to have the printer to itself.
+    pub from_page: usize,
+}
+
+#[derive(Serialize)]
+pub struct PlanJson {
+    pub scenario: String,
+    pub sheets: usize,
+    pub unplanned: Vec<String>,
+    pub makespan_s: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub makespan_ticks: Option<f64>,
+    pub throughput_ppm: f64,
+    pub throughput_bound_ppm: f64,
+    pub bound_limited_by: String,
+    pub planning_time_us: Quantiles,
+    pub in_order: bool,
+    pub violations: usize,
+    pub violation_list: Vec<String>,
+    pub fallbacks: usize,
+    pub cycles: Vec<CycleJson>,
+    pub utilization: Vec<UtilJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pddl_plan: Option<PddlJson>,
+    pub per_sheet: Vec<SheetJson>,
+}
+
+/// Steady-state share of time a scarce module holds a sheet.
+#[derive(Serialize)]
+pub struct UtilJson {
+    pub module: String,
+    pub busy: f64,
+}
+
+#[derive(Serialize)]
+pub struct PddlJson {
+    pub file: String,
+    pub actions: usize,
+    pub makespan_ticks: f64,
+    pub max_lag_ticks: f64,
+}
+
+/// The report of `o`, the plan of `s`.
+pub fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
+    let path = &s.fixture.paper_path;
+    let ok = o.planned();
+    // Named by job id (the planner knows jobs by index).
+    let unplanned = o
+        .plans
+        .iter()
+        .filter_map(|p| p.as_ref().err())
+        .map(|planner::PlanError::NoRoute { job, page, why }| {
+            let id = s.scenario.jobs.get(*job).map_or("?", |j| j.id.as_str());
+            format!(
+                "job '{id}' page {page}: no route makes its images and reaches an output ({why})"
+            )
+        })
+        .collect();
+    let cfg = &s.scenario.planner;
+    // An imported machine shares lanes by its domain's rules (VAL checks them).
+    let sharing = if s.scenario.ipc.is_some() {
+        planner::verify::Sharing::Domain
+    } else {
+        planner::verify::Sharing::Fixture
+    };
+    let violations = planner::verify::verify_sharing(
+        path,
+        &o.requests,
+        &ok,
+        cfg.min_gap_mm * 1e-3,
+        cfg.forward_only,
+        sharing,
+    );
+    let failed: Vec<usize> = s
+        .scenario
+        .disturbances
+        .failed_modules
+        .iter()
+        .filter_map(|id| path.module(id))
+        .collect();
+    let bound = planner::throughput_bound(path, &o.requests, cfg.min_gap_mm * 1e-3, &failed);
+    let makespan_s = ok.iter().map(|p| p.done_ns).max().unwrap_or(0) as f64 * 1e-9;
+    let name = |m: usize| path.modules[m].id.clone();
+    let per_sheet = ok
+        .iter()
+        .map(|p| SheetJson {
+            job: s.scenario.jobs[p.id.job].id.clone(),
+            page: p.id.page,
+            route: p
+                .route
+                .lanes
+                .iter()
+                .map(|&l| name(path.lanes[l].module))
+                .collect(),
+            engines: p.engines.iter().map(|&e| name(e)).collect(),
+            output: name(p.output),
+            feed_s: p.feed_ns as f64 * 1e-9,
+            done_s: p.done_ns as f64 * 1e-9,
+            waypoints: p
+                .waypoints
+                .iter()
+                .map(|w| [w.t_ns as f64 * 1e-9, w.s_m, w.v])
+                .collect(),
+            law: p.transfers.iter().map(|t| t.law.name()).collect(),
+            fallback: p.fallback,
+        })
+        .collect();
+    PlanJson {
+        scenario: s.scenario.name.clone(),
+        sheets: ok.len(),
+        unplanned,
+        makespan_s,
+        makespan_ticks: s
+            .scenario
+            .ipc
+            .as_ref()
+            .map(|i| makespan_s * 1e3 / i.tick_ms),
+        throughput_ppm: steady_ppm(&ok),
+        throughput_bound_ppm: bound.sheets_per_min,
+        bound_limited_by: bound.limited_by,
+        planning_time_us: quantiles(&o.times_us),
+        in_order: !violations.iter().any(|v| v.contains("output '")),
+        violations: violations.len(),
+        violation_list: violations.into_iter().take(20).collect(),
+        fallbacks: ok.iter().filter(|p| p.fallback).count(),
+        cycles: o
+            .cycles
+            .iter()
+            .map(|&(job, sheets, period, from_page)| CycleJson {
+                job: s
+                    .scenario
+                    .jobs
+                    .get(job)
+                    .map_or_else(|| job.to_string(), |j| j.id.clone()),
+                sheets,
+                period_s: period as f64 * 1e-9,
+                ppm: sheets as f64 / (period as f64 * 1e-9) * 60.0,
+                from_page,
+            })
+            .collect(),
+        utilization: crate::plan_chart::utilization(s, &o.requests, &ok)
+            .into_iter()
+            .map(|(module, busy)| UtilJson { module, busy })
+            .collect(),
+        pddl_plan: None,
+        per_sheet,
+    }
+}
+
+/// Sheets per minute leaving the outputs in steady state: over the middle
+/// 80 % of arrivals (all of them for fewer than ten sheets).
+pub fn steady_ppm(plans: &[SheetPlan]) -> f64 {
+    let mut done: Vec<u64> = plans.iter().map(|p| p.done_ns).collect();
+    done.sort_unstable();
+    let n = done.len();
+    if n < 2 {
+        return 0.0;
+    }
+    let (a, b) = if n >= 10 {
+        (n / 10, n - 1 - n / 10)
+    } else {
+        (0, n - 1)
+    };
+    let span = (done[b] - done[a]) as f64 * 1e-9;
+    if span <= 0.0 {
+        0.0
+    } else {
+        (b - a) as f64 / span * 60.0
+    }
+}
+
+fn quantiles(xs: &[f64]) -> Quantiles {
+    let mut v = xs.to_vec();
+    v.sort_by(f64::total_cmp);
+    let q = |p: f64| {
+        v.get(((v.len() as f64 - 1.0) * p).round() as usize)
+            .copied()
+            .unwrap_or(0.0)
+    };
+    Quantiles {
+        p50: q(0.5),
+        p99: q(0.99),
+        max: v.last().copied().unwrap_or(0.0),
+        total: v.iter().sum(),
+    }
+}
+
+/// The human-readable report.
+pub fn human(s: &LoadedScenario, r: &PlanJson) -> String {
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "plan of '{}' on {}: {} sheets",
+        r.scenario, s.fixture.origin, r.sheets
+    );
+    let _ = writeln!(
+        o,
+        "\n  {:<14} {:>6} {:<10} {:>10} {:>10} {:>8}",
+        "job", "sheets", "output", "first (s)", "last (s)", "ppm"
+    );
+    for job in &s.scenario.jobs {
+        let mine: Vec<&SheetJson> = r.per_sheet.iter().filter(|p| p.job == job.id).collect();
+        let first = mine.iter().map(|p| p.done_s).fold(f64::INFINITY, f64::min);
+        let last = mine.iter().map(|p| p.done_s).fold(0.0, f64::max);
+        let ppm = if mine.len() > 1 && last > first {
+            (mine.len() - 1) as f64 / (last - first) * 60.0
+        } else {
+            0.0
+        };
+        let output = mine.first().map_or("-", |p| p.output.as_str());
+        let _ = writeln!(
+            o,
+            "  {:<14} {:>6} {:<10} {:>10.3} {:>10.3} {:>8.1}",
+            job.id,
+            mine.len(),
+            output,
+            first,
+            last,
+            ppm
+        );
+    }
+    let _ = writeln!(
+        o,
+        "\n  makespan        {:.3} s{}",
+        r.makespan_s,
+        r.makespan_ticks
+            .map(|t| format!(" ({t:.0} ticks)"))
+            .unwrap_or_default()
+    );
+    let _ = writeln!(
+        o,
+        "  throughput      {:.1} sheets/min (bound {:.1}, set by {}; {:.0} %)",
+        r.throughput_ppm,
+        r.throughput_bound_ppm,
+        r.bound_limited_by,
+        100.0 * r.throughput_ppm / r.throughput_bound_ppm.max(1e-9)
+    );
+    for c in &r.cycles {
+        let _ = writeln!(
+            o,
+            "  cycle           job '{}': {} sheets every {:.3} s ({:.1} sheets/min){}",
+            c.job,
+            c.sheets,
+            c.period_s,
+            c.ppm,
+            match c.from_page {
+                0 => String::new(),
+                p => format!(", from page {p}"),
+            }
+        );
+    }
+    if !r.utilization.is_empty() {
+        let busiest: Vec<String> = r
+            .utilization
+            .iter()
+            .take(4)
+            .map(|u| format!("{} {:.0} %", u.module, 100.0 * u.busy))
+            .collect();
+        let _ = writeln!(
+            o,
+            "  busiest         {} (steady state; --json: utilization)",
+            busiest.join(", ")
+        );
+    }
+    let _ = writeln!(
+        o,
+        "  planning time   p50 {:.1} µs, p99 {:.1} µs, max {:.1} µs per sheet",
+        r.planning_time_us.p50, r.planning_time_us.p99, r.planning_time_us.max
+    );
+    let _ = writeln!(
+        o,
+        "  in order        {}",
+        if r.in_order { "yes" } else { "NO" }
+    );
+    let _ = writeln!(o, "  violations      {}", r.violations);
+    for v in &r.violation_list {
+        let _ = writeln!(o, "    {v}");
+    }
+    if let Some(p) = &r.pddl_plan {
+        let _ = writeln!(
+            o,
+            "  pddl plan       {}: {} actions, makespan {:.3} ticks ({:.3} ticks behind the plan at most)",
+            p.file, p.actions, p.makespan_ticks, p.max_lag_ticks
+        );
+    }
+    o
+}
