@@ -56,14 +56,14 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
         outln!(
             "{}",
             serde_json::to_string_pretty(&summary).unwrap_or_default()
-        );
+        )?;
     } else {
         outln!(
             "{}: ok, {} '{}'",
             args.file.display(),
             summary.kind,
             summary.name
-        );
+        )?;
         outln!(
             "  {} modules ({} feeders, {} marking engines of which {} colour, {} directors, {} inverters, {} outputs)",
             summary.modules,
@@ -73,16 +73,16 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
             summary.directors,
             summary.inverters,
             summary.outputs
-        );
+        )?;
         outln!(
             "  {} lanes, {} nips, {} ports with {} sensors",
             summary.lanes,
             summary.nips,
             summary.ports,
             summary.sensors
-        );
+        )?;
         if let (Some(j), Some(s)) = (summary.jobs, summary.sheets) {
-            outln!("  {j} jobs, {s} sheets on fixture {}", summary.fixture);
+            outln!("  {j} jobs, {s} sheets on fixture {}", summary.fixture)?;
         }
     }
     Ok(())

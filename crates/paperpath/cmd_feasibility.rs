@@ -31,9 +31,9 @@ struct Record {
 
 /// Runs the subcommand.
 pub fn run(args: &FeasibilityArgs) -> Result<(), CliError> {
-    let text = std::fs::read_to_string(&args.input).map_err(|source| CliError::Read {
+    let text = std::fs::read_to_string(&args.input).map_err(|cause| CliError::Read {
         path: args.input.clone(),
-        source,
+        cause,
     })?;
     let pairs = parse(&args.input, &text)?;
     let records: Vec<Record> = pairs.iter().map(|(line, p)| record(*line, p)).collect();
@@ -43,10 +43,7 @@ pub fn run(args: &FeasibilityArgs) -> Result<(), CliError> {
     };
     match &args.output {
         Some(path) => write_atomic(path, body.as_bytes()),
-        None => {
-            out!("{body}");
-            Ok(())
-        }
+        None => out!("{body}"),
     }
 }
 

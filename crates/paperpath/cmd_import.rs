@@ -2,7 +2,7 @@
 //! a fixture (and scenario) file.
 
 use crate::error::CliError;
-use crate::output::write_atomic;
+use crate::output::Outputs;
 use std::path::{Path, PathBuf};
 
 /// Flags of `paperpath import-ipc`.
@@ -45,9 +45,9 @@ pub struct ImportArgs {
 }
 
 fn read(path: &Path) -> Result<String, CliError> {
-    std::fs::read_to_string(path).map_err(|source| CliError::Read {
+    std::fs::read_to_string(path).map_err(|cause| CliError::Read {
         path: path.to_path_buf(),
-        source,
+        cause,
     })
 }
 
@@ -123,10 +123,7 @@ pub fn run(args: &ImportArgs) -> Result<(), CliError> {
             ),
         ));
     }
-    std::fs::create_dir_all(&args.output).map_err(|source| CliError::Write {
-        path: args.output.clone(),
-        source,
-    })?;
+    let created = create_dir(&args.output)?;
     if let Some((path, imported)) = &mut scenario {
         let at = |p: &Path| crate::pddl_plan::source_path(&args.output, p);
         imported.set_sources(&at(&args.domain), &at(path));
@@ -134,12 +131,31 @@ pub fn run(args: &ImportArgs) -> Result<(), CliError> {
     let encode = |path: &Path, text: Result<String, String>| {
         text.map_err(|message| CliError::Write {
             path: path.to_path_buf(),
-            source: std::io::Error::other(message),
+            cause: std::io::Error::other(message),
         })
     };
+    // The fixture and the scenario are written both or neither (nor the
+    // folder, if this made it).
+    let mut outputs = Outputs::new();
     let fixture_path = args.output.join(&fixture_file);
-    let text = encode(&fixture_path, fixture.to_ron(&file_name(&args.domain)))?;
-    write_atomic(&fixture_path, text.as_bytes())?;
+    outputs.add(
+        &fixture_path,
+        encode(&fixture_path, fixture.to_ron(&file_name(&args.domain)))?,
+    );
+    let scenario_path = match &scenario {
+        Some((path, imported)) => {
+            let to = args.output.join(format!("{}.ron", stem(path)));
+            outputs.add(&to, encode(&to, imported.to_ron(&file_name(path)))?);
+            Some(to)
+        }
+        None => None,
+    };
+    if let Err(err) = outputs.commit() {
+        for dir in created {
+            let _ = std::fs::remove_dir(dir);
+        }
+        return Err(err);
+    }
     let f = &fixture.fixture;
     outln!(
         "wrote {} (fixture '{}' of domain '{}': {} modules, {} lanes; {} thing(s) not represented, see its header)",
@@ -149,11 +165,8 @@ pub fn run(args: &ImportArgs) -> Result<(), CliError> {
         f.modules.len(),
         f.modules.iter().map(|m| m.lanes.len()).sum::<usize>(),
         fixture.notes.len()
-    );
-    if let Some((path, imported)) = scenario {
-        let scenario_path = args.output.join(format!("{}.ron", stem(path)));
-        let text = encode(&scenario_path, imported.to_ron(&file_name(path)))?;
-        write_atomic(&scenario_path, text.as_bytes())?;
+    )?;
+    if let (Some((_, imported)), Some(scenario_path)) = (scenario, scenario_path) {
         let s = &imported.scenario;
         outln!(
             "wrote {} (scenario '{}': {} sheet(s) in {} job(s), fixture {})",
@@ -162,7 +175,32 @@ pub fn run(args: &ImportArgs) -> Result<(), CliError> {
             s.jobs.iter().map(|j| j.sheets.count()).sum::<usize>(),
             s.jobs.len(),
             fixture_file
-        );
+        )?;
     }
     Ok(())
+}
+
+/// Creates the output folder `dir` and any missing parents; the folders it
+/// created, innermost first (to remove again should nothing be written).
+fn create_dir(dir: &Path) -> Result<Vec<PathBuf>, CliError> {
+    if std::fs::metadata(dir).is_ok_and(|m| !m.is_dir()) {
+        return Err(CliError::Write {
+            path: dir.to_path_buf(),
+            cause: std::io::Error::new(
+                std::io::ErrorKind::NotADirectory,
+                "it is a file, not a directory (-o names the folder to write to)",
+            ),
+        });
+    }
+    let created: Vec<PathBuf> = dir
+        .ancestors()
+        .filter(|d| !d.as_os_str().is_empty())
+        .take_while(|d| std::fs::symlink_metadata(d).is_err())
+        .map(Path::to_path_buf)
+        .collect();
+    std::fs::create_dir_all(dir).map_err(|cause| CliError::Write {
+        path: dir.to_path_buf(),
+        cause,
+    })?;
+    Ok(created)
 }

@@ -1,6 +1,7 @@
 //! `paperpath plan`: route and schedule every sheet of a scenario.
 
 use crate::error::CliError;
+use crate::output::Outputs;
 use crate::plan_report::{PddlJson, PlanJson, human, report};
 use clap::Args;
 use planner::{BuiltinPlanner, ImportedRules, PlanError, SheetPlan, SheetRequest};
@@ -97,6 +98,12 @@ pub fn plan_all(s: &LoadedScenario, rules: Option<Arc<ImportedRules>>) -> Outcom
 
 /// Runs the subcommand.
 pub fn run(args: &PlanArgs) -> Result<(), CliError> {
+    if args.planner.as_deref().is_some_and(|c| c.trim().is_empty()) {
+        return Err(CliError::flag(
+            "--planner",
+            "is empty: give the command that runs the planner, e.g. \"python3 scenarios/example_planner.py\"",
+        ));
+    }
     let s = load(&args.scenario, &args.set)?;
     let sources = match crate::pddl_plan::sources(&s, args.scenario.as_deref()) {
         Ok(found) => found,
@@ -121,18 +128,19 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     if failure.is_none() {
         write_files(args, &s, &outcome, sources.as_ref(), &mut report)?;
     }
-    if args.json {
+    let printed = if args.json {
         outln!(
             "{}",
             serde_json::to_string_pretty(&report).unwrap_or_default()
-        );
+        )
     } else {
-        out!("{}", human(&s, &report));
-    }
-    failure.map_or(Ok(()), Err)
+        out!("{}", human(&s, &report))
+    };
+    // Why the plan failed matters more than a report that could not be shown.
+    failure.map_or(printed, Err)
 }
 
-/// `--pddl-plan` and `--svg`, each written whole or not at all.
+/// `--pddl-plan` and `--svg`: both written whole, or neither.
 fn write_files(
     args: &PlanArgs,
     s: &LoadedScenario,
@@ -140,6 +148,7 @@ fn write_files(
     sources: Option<&crate::pddl_plan::Sources>,
     report: &mut PlanJson,
 ) -> Result<(), CliError> {
+    let mut outputs = Outputs::new();
     if let Some(file) = &args.pddl_plan {
         let src = sources.ok_or_else(|| {
             CliError::flag(
@@ -147,17 +156,22 @@ fn write_files(
                 "the scenario names no PDDL domain and problem files (an `ipc` origin with `domain_file` and `problem_file`; `paperpath import-ipc` writes them)",
             )
         })?;
-        let written = src.write(s, outcome, file)?;
+        let (plan, text) = src.plan(s, outcome, file)?;
+        outputs.add(file, text);
         report.pddl_plan = Some(PddlJson {
             file: file.display().to_string(),
-            actions: written.actions,
-            makespan_ticks: written.makespan,
-            max_lag_ticks: written.max_lag,
+            actions: plan.actions,
+            makespan_ticks: plan.makespan,
+            max_lag_ticks: plan.max_lag,
         });
     }
     if let Some(file) = &args.svg {
         let chart = crate::plan_chart::svg(s, outcome, report.throughput_bound_ppm);
-        crate::output::write_atomic(file, chart.as_bytes())?;
+        outputs.add(file, chart);
+    }
+    if let Err(err) = outputs.commit() {
+        report.pddl_plan = None;
+        return Err(err);
     }
     Ok(())
 }
@@ -174,13 +188,12 @@ fn failure(s: &LoadedScenario, report: &PlanJson, external: bool) -> Option<CliE
         } else {
             format!(" (with disturbances.failed_modules = {failed:?})")
         };
-        return Some(CliError::flag(
-            "scenario",
-            format!(
+        return Some(CliError::Unplannable {
+            message: format!(
                 "{} sheet(s) cannot be planned{hint}; first: {first}",
                 report.unplanned.len()
             ),
-        ));
+        });
     }
     (report.violations > 0 && !external).then(|| CliError::Runtime {
         what: "plan".into(),

@@ -3,7 +3,7 @@
 use crate::assess::Assessment;
 use crate::cli::{FeedbackArg, LawArg, TransferArgs};
 use crate::error::CliError;
-use crate::output::write_atomic;
+use crate::output::Outputs;
 use control::{
     BangBang, ClosedLoop, Controller, DiscreteToc, Feedback, Law, Limits, Ptos, Sample, Summary,
     TocLaw, Transfer,
@@ -67,8 +67,10 @@ pub fn run(args: &TransferArgs) -> Result<(), CliError> {
     };
     let h = 1.0 / args.rate;
     let (samples, summary) = simulate(&transfer, law, &limits, args.feedback, h);
+    // The CSV and the SVG are written both or neither.
+    let mut outputs = Outputs::new();
     if let Some(path) = &args.csv {
-        write_atomic(path, trajectory_csv(&samples, law).as_bytes())?;
+        outputs.add(path, trajectory_csv(&samples, law));
     }
     if let Some(path) = &args.svg {
         let title = format!(
@@ -82,11 +84,9 @@ pub fn run(args: &TransferArgs) -> Result<(), CliError> {
             transfer.to.v,
             limits.a_max
         );
-        write_atomic(
-            path,
-            crate::figures::transfer_svg(&samples, &title).as_bytes(),
-        )?;
+        outputs.add(path, crate::figures::transfer_svg(&samples, &title));
     }
+    outputs.commit()?;
     let report = TransferJson {
         law: law.name(),
         feasible: assessment.feasible(law),
@@ -101,11 +101,10 @@ pub fn run(args: &TransferArgs) -> Result<(), CliError> {
         outln!(
             "{}",
             serde_json::to_string_pretty(&report).unwrap_or_default()
-        );
+        )
     } else {
-        out!("{}", human(&report, &assessment));
+        out!("{}", human(&report, &assessment))
     }
-    Ok(())
 }
 
 fn feedback_name(f: FeedbackArg) -> &'static str {

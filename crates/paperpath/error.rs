@@ -28,13 +28,28 @@ pub enum CliError {
         message: String,
     },
     /// An input file cannot be read (exit 2).
-    #[error("cannot read {}: {source}", path.display())]
+    #[error("cannot read {}: {cause}", path.display())]
     #[diagnostic(code(paperpath::unreadable))]
     Read {
         /// The file.
         path: PathBuf,
-        /// The I/O error.
-        source: std::io::Error,
+        /// The I/O error (in the message, not a miette cause: shown once).
+        cause: std::io::Error,
+    },
+    /// A scenario that is valid field by field but cannot be planned as
+    /// given: sheets no route prints (exit 2).
+    #[error("invalid scenario: {message}")]
+    #[diagnostic(code(paperpath::unplannable))]
+    Unplannable {
+        /// What cannot be planned.
+        message: String,
+    },
+    /// A scenario that does not fit the files it names (exit 2).
+    #[error("invalid scenario: {message}")]
+    #[diagnostic(code(paperpath::bad_input))]
+    BadScenario {
+        /// What is wrong with it.
+        message: String,
     },
     /// A fixture or scenario file is unreadable or invalid (exit 2).
     #[error(transparent)]
@@ -51,13 +66,21 @@ pub enum CliError {
         message: String,
     },
     /// An output cannot be written (exit 1).
-    #[error("cannot write {}: {source}", path.display())]
+    #[error("cannot write {}: {cause}", path.display())]
     #[diagnostic(code(paperpath::write_failed))]
     Write {
         /// The file.
         path: PathBuf,
+        /// The I/O error (in the message, not a miette cause: shown once).
+        cause: std::io::Error,
+    },
+    /// Standard output cannot be written, other than by a closed pipe
+    /// (exit 1): a full disk, `> /dev/full`.
+    #[error("cannot write to standard output: {cause}")]
+    #[diagnostic(code(paperpath::write_failed))]
+    Stdout {
         /// The I/O error.
-        source: std::io::Error,
+        cause: std::io::Error,
     },
 }
 
@@ -68,8 +91,10 @@ impl CliError {
             CliError::BadFlag { .. }
             | CliError::BadRow { .. }
             | CliError::Read { .. }
+            | CliError::Unplannable { .. }
+            | CliError::BadScenario { .. }
             | CliError::File(_) => 2,
-            CliError::Write { .. } | CliError::Runtime { .. } => 1,
+            CliError::Write { .. } | CliError::Stdout { .. } | CliError::Runtime { .. } => 1,
         }
     }
 

@@ -4,20 +4,20 @@
 //! This binary wires the library crates into a command-line tool. Exit
 //! status: 0 on success, 2 on bad input (flags, files), 1 on runtime failure.
 
-/// `println!` that does not panic when stdout is closed (`paperpath … | head`).
+/// `println!` that does not panic when stdout is closed (`paperpath … | head`)
+/// and returns the failure to write it otherwise (`output::stdout`).
 macro_rules! outln {
-    ($($t:tt)*) => {{
-        use std::io::Write as _;
-        let _ = writeln!(std::io::stdout(), $($t)*);
-    }};
+    ($($t:tt)*) => {
+        $crate::output::stdout(format_args!("{}\n", format_args!($($t)*)))
+    };
 }
 
-/// `print!` that does not panic when stdout is closed.
+/// `print!` that does not panic when stdout is closed, and returns the
+/// failure to write it otherwise.
 macro_rules! out {
-    ($($t:tt)*) => {{
-        use std::io::Write as _;
-        let _ = write!(std::io::stdout(), $($t)*);
-    }};
+    ($($t:tt)*) => {
+        $crate::output::stdout(format_args!($($t)*))
+    };
 }
 
 /// `eprintln!` that does not panic when stderr is closed.
@@ -63,7 +63,9 @@ fn main() -> ExitCode {
         cli::Command::ImportIpc(args) => cmd_import::run(&args),
         cli::Command::Plan(args) | cli::Command::Run(args) => cmd_plan::run(&args),
     };
-    match result {
+    // What is still buffered: a failure to write it fails the command too.
+    let flushed = output::flush_stdout();
+    match result.and(flushed) {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
             let code = err.exit_code();

@@ -9,7 +9,6 @@
 
 use crate::cmd_plan::Outcome;
 use crate::error::CliError;
-use crate::output::write_atomic;
 use planner::{ImportedRules, LaneHold};
 use scenario::LoadedScenario;
 use std::path::{Component, Path, PathBuf};
@@ -40,9 +39,9 @@ pub struct Sources {
 }
 
 fn read(path: &Path) -> Result<String, CliError> {
-    std::fs::read_to_string(path).map_err(|source| CliError::Read {
+    std::fs::read_to_string(path).map_err(|cause| CliError::Read {
         path: path.to_path_buf(),
-        source,
+        cause,
     })
 }
 
@@ -92,13 +91,12 @@ impl Sources {
         for lane in &path.lanes {
             let module = &path.modules[lane.module].id;
             let actions = self.table.lane(module, lane.index).ok_or_else(|| {
-                CliError::flag(
-                    "scenario",
-                    format!(
+                CliError::BadScenario {
+                    message: format!(
                         "lane {} of `{module}` is not a lane of the PDDL domain `{}`: the fixture was not imported from it",
                         lane.index, self.table.domain.name
                     ),
-                )
+                }
             })?;
             let holds = self
                 .table
@@ -150,19 +148,20 @@ impl Sources {
             .collect()
     }
 
-    /// Writes the PDDL plan of `outcome` to `file`.
-    pub fn write(
+    /// The PDDL plan of `outcome`, and the text to write to `file` (with a
+    /// header comment).
+    pub fn plan(
         &self,
         s: &LoadedScenario,
         outcome: &Outcome,
         file: &Path,
-    ) -> Result<ipc::PddlPlan, CliError> {
+    ) -> Result<(ipc::PddlPlan, String), CliError> {
         let runs = self.runs(&s.fixture.paper_path, outcome);
         let plan =
             ipc::write_plan(&self.table, &self.problem, &runs, EPSILON_TICKS).map_err(|e| {
                 CliError::Write {
                     path: file.to_path_buf(),
-                    source: std::io::Error::other(format!(
+                    cause: std::io::Error::other(format!(
                         "no PDDL plan for {}: {}",
                         self.problem_path.display(),
                         e.message
@@ -176,8 +175,8 @@ impl Sources {
             plan.actions,
             plan.makespan
         );
-        write_atomic(file, format!("{header}{}", plan.text).as_bytes())?;
-        Ok(plan)
+        let text = format!("{header}{}", plan.text);
+        Ok((plan, text))
     }
 }
 
