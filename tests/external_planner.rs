@@ -108,3 +108,48 @@ fn a_malformed_answer_is_a_runtime_error() {
         "{err}"
     );
 }
+
+/// A planner that plans nothing: every sheet is reported unplanned (exit 2,
+/// code `paperpath::unplannable`), none also as a violation, and what the
+/// report cannot measure reads "–" / "n/a" (null in JSON), not inf or 0.
+#[cfg(unix)]
+#[test]
+fn sheets_a_planner_leaves_unplanned_are_reported_only_as_unplanned() {
+    let planner = r#"read l; echo '{"type":"ready","protocol":1}'; while read l; do case "$l" in *'"type":"plan"'*) echo '{"type":"no_route","why":"nope"}';; esac; done"#;
+    let scenario = "scenarios/line-simplex.ron";
+    let out = paperpath(&["plan", "--planner", planner, scenario, "--json"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("paperpath::unplannable"), "{err}");
+    assert!(err.contains("10 sheet(s) cannot be planned"), "{err}");
+    let v: Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    assert_eq!(v["sheets"], 0);
+    assert_eq!(v["unplanned"].as_array().unwrap().len(), 10);
+    assert_eq!(v["violations"], 0, "{}", v["violation_list"]);
+    assert_eq!(v["makespan_s"], Value::Null);
+    assert_eq!(v["throughput_ppm"], Value::Null);
+    let out = paperpath(&["plan", "--planner", planner, scenario]);
+    assert_eq!(out.status.code(), Some(2));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(!text.contains("inf"), "{text}");
+    let row = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("ten "))
+        .unwrap();
+    assert_eq!(
+        row.split_whitespace().collect::<Vec<_>>(),
+        ["ten", "0", "–", "–", "–", "–"]
+    );
+    assert!(text.contains("throughput      n/a"), "{text}");
+    assert!(text.contains("violations      0"), "{text}");
+}
+
+#[test]
+fn an_empty_planner_command_is_bad_input() {
+    for planner in ["", "  "] {
+        let out = paperpath(&["plan", "--planner", planner, "scenarios/line-simplex.ron"]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(err.contains("--planner"), "{err}");
+    }
+}

@@ -175,6 +175,8 @@ fn svg_chart_into_a_missing_directory_fails_at_runtime_and_writes_nothing() {
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("no-such-dir/plan.svg"), "{err}");
+    // The cause once, in the message (not again as a miette cause).
+    assert_eq!(err.matches("No such file or directory").count(), 1, "{err}");
     assert!(!std::path::Path::new("no-such-dir").exists());
 }
 
@@ -240,7 +242,12 @@ fn run_is_the_readme_main_job_and_plans_like_plan() {
     assert_eq!(strip(run), strip(plan_json(&[])));
     let human = paperpath(&["run"]);
     assert!(human.status.success());
-    assert!(String::from_utf8_lossy(&human.stdout).contains("plan of 'default'"));
+    let text = String::from_utf8_lossy(&human.stdout);
+    assert!(text.contains("plan of 'default'"));
+    // The sheets whose search `max_evaluations` cut short (no deadline set).
+    let fallbacks = run_fallbacks(&text);
+    assert!(fallbacks > 0, "{text}");
+    assert_eq!(Some(fallbacks), strip(plan_json(&[]))["fallbacks"].as_u64());
 }
 
 #[test]
@@ -256,6 +263,22 @@ fn one_sheet_has_no_steady_state_load_but_still_a_chart() {
     ]);
     assert_eq!(v["sheets"], 1);
     assert_eq!(v["utilization"], serde_json::json!([]));
+    // One sheet measures no rate: null, "n/a" (not 0.0).
+    assert_eq!(v["throughput_ppm"], serde_json::Value::Null);
+    assert!(v["makespan_s"].as_f64().is_some_and(|m| m > 0.0));
+    let out = paperpath(&[
+        "plan",
+        "scenarios/line-simplex.ron",
+        "--set",
+        "jobs[0].sheets=Uniform(count: 1, front: Mono)",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("throughput      n/a"), "{text}");
+    let row = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("ten "))
+        .unwrap();
+    assert!(row.trim_end().ends_with("n/a"), "{row}");
     let svg = std::fs::read_to_string(&file).expect("chart written");
     assert!(svg.contains(">engine<") && svg.ends_with("</svg>\n"));
     std::fs::remove_dir_all(&dir).ok();
@@ -273,4 +296,13 @@ fn sheets_the_failed_modules_leave_unprintable_are_bad_input_and_nothing_is_writ
     assert!(!svg.exists(), "a chart of an impossible plan was written");
     let out = paperpath(&["check", "scenarios/default.ron", "--set", failed]);
     assert_eq!(out.status.code(), Some(2), "check let it pass");
+}
+
+/// The count on the human report's `fallbacks` line.
+fn run_fallbacks(text: &str) -> u64 {
+    text.lines()
+        .find_map(|l| l.trim_start().strip_prefix("fallbacks"))
+        .and_then(|rest| rest.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(0)
 }

@@ -2,10 +2,13 @@
 //! README.md) and its human-readable form.
 
 use crate::cmd_plan::Outcome;
-use planner::SheetPlan;
+use planner::{SheetPlan, SheetRequest};
 use scenario::LoadedScenario;
 use serde::Serialize;
 use std::fmt::Write as _;
+
+/// What a value that cannot be given reads in the human report.
+const NONE: &str = "–";
 
 #[derive(Serialize)]
 pub struct Quantiles {
@@ -45,10 +48,15 @@ pub struct PlanJson {
     pub scenario: String,
     pub sheets: usize,
     pub unplanned: Vec<String>,
-    pub makespan_s: f64,
+    /// When the last planned sheet reaches its tray; `None` (null) with
+    /// none planned.
+    pub makespan_s: Option<f64>,
+    /// `makespan_s` in the PDDL's ticks, for IPC imports only (absent
+    /// otherwise, null with no sheet planned).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub makespan_ticks: Option<f64>,
-    pub throughput_ppm: f64,
+    pub makespan_ticks: Option<Option<f64>>,
+    /// `None` (null) where it cannot be measured: fewer than 2 sheets.
+    pub throughput_ppm: Option<f64>,
     pub throughput_bound_ppm: f64,
     pub bound_limited_by: String,
     pub planning_time_us: Quantiles,
@@ -101,9 +109,18 @@ pub fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
     } else {
         planner::verify::Sharing::Fixture
     };
+    // Only the planned sheets are checked: the others are `unplanned`, not
+    // violations too.
+    let asked: Vec<SheetRequest> = o
+        .requests
+        .iter()
+        .zip(&o.plans)
+        .filter(|(_, p)| p.is_ok())
+        .map(|(r, _)| r.clone())
+        .collect();
     let violations = planner::verify::verify_sharing(
         path,
-        &o.requests,
+        &asked,
         &ok,
         cfg.min_gap_mm * 1e-3,
         cfg.forward_only,
@@ -117,7 +134,7 @@ pub fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
         .filter_map(|id| path.module(id))
         .collect();
     let bound = planner::throughput_bound(path, &o.requests, cfg.min_gap_mm * 1e-3, &failed);
-    let makespan_s = ok.iter().map(|p| p.done_ns).max().unwrap_or(0) as f64 * 1e-9;
+    let makespan_s = ok.iter().map(|p| p.done_ns).max().map(|t| t as f64 * 1e-9);
     let name = |m: usize| path.modules[m].id.clone();
     let per_sheet = ok
         .iter()
@@ -152,7 +169,7 @@ pub fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
             .scenario
             .ipc
             .as_ref()
-            .map(|i| makespan_s * 1e3 / i.tick_ms),
+            .map(|i| makespan_s.map(|m| m * 1e3 / i.tick_ms)),
         throughput_ppm: steady_ppm(&ok),
         throughput_bound_ppm: bound.sheets_per_min,
         bound_limited_by: bound.limited_by,
@@ -186,13 +203,14 @@ pub fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
 }
 
 /// Sheets per minute leaving the outputs in steady state: over the middle
-/// 80 % of arrivals (all of them for fewer than ten sheets).
-pub fn steady_ppm(plans: &[SheetPlan]) -> f64 {
+/// 80 % of arrivals (all of them for fewer than ten sheets); `None` for
+/// fewer than two sheets (or all at once), which measure no rate.
+pub fn steady_ppm(plans: &[SheetPlan]) -> Option<f64> {
     let mut done: Vec<u64> = plans.iter().map(|p| p.done_ns).collect();
     done.sort_unstable();
     let n = done.len();
     if n < 2 {
-        return 0.0;
+        return None;
     }
     let (a, b) = if n >= 10 {
         (n / 10, n - 1 - n / 10)
@@ -200,11 +218,7 @@ pub fn steady_ppm(plans: &[SheetPlan]) -> f64 {
         (0, n - 1)
     };
     let span = (done[b] - done[a]) as f64 * 1e-9;
-    if span <= 0.0 {
-        0.0
-    } else {
-        (b - a) as f64 / span * 60.0
-    }
+    (span > 0.0).then(|| (b - a) as f64 / span * 60.0)
 }
 
 fn quantiles(xs: &[f64]) -> Quantiles {
@@ -238,17 +252,26 @@ pub fn human(s: &LoadedScenario, r: &PlanJson) -> String {
     );
     for job in &s.scenario.jobs {
         let mine: Vec<&SheetJson> = r.per_sheet.iter().filter(|p| p.job == job.id).collect();
-        let first = mine.iter().map(|p| p.done_s).fold(f64::INFINITY, f64::min);
-        let last = mine.iter().map(|p| p.done_s).fold(0.0, f64::max);
-        let ppm = if mine.len() > 1 && last > first {
-            (mine.len() - 1) as f64 / (last - first) * 60.0
-        } else {
-            0.0
+        let done = mine.iter().map(|p| p.done_s);
+        let first = done.clone().reduce(f64::min);
+        let last = done.reduce(f64::max);
+        // A rate needs two sheets apart in time.
+        let ppm = match (first, last) {
+            (Some(a), Some(b)) if b > a => Some((mine.len() - 1) as f64 / (b - a) * 60.0),
+            _ => None,
         };
-        let output = mine.first().map_or("-", |p| p.output.as_str());
+        let (first, last, ppm) = match first {
+            None => (NONE.into(), NONE.into(), NONE.into()),
+            Some(first) => (
+                format!("{first:.3}"),
+                format!("{:.3}", last.unwrap_or(first)),
+                ppm.map_or_else(|| "n/a".into(), |p| format!("{p:.1}")),
+            ),
+        };
+        let output = mine.first().map_or(NONE, |p| p.output.as_str());
         let _ = writeln!(
             o,
-            "  {:<14} {:>6} {:<10} {:>10.3} {:>10.3} {:>8.1}",
+            "  {:<14} {:>6} {:<10} {:>10} {:>10} {:>8}",
             job.id,
             mine.len(),
             output,
@@ -259,19 +282,33 @@ pub fn human(s: &LoadedScenario, r: &PlanJson) -> String {
     }
     let _ = writeln!(
         o,
-        "\n  makespan        {:.3} s{}",
-        r.makespan_s,
-        r.makespan_ticks
-            .map(|t| format!(" ({t:.0} ticks)"))
-            .unwrap_or_default()
+        "\n  makespan        {}",
+        match r.makespan_s {
+            None => format!("{NONE} (no sheet planned)"),
+            Some(m) => format!(
+                "{m:.3} s{}",
+                r.makespan_ticks
+                    .flatten()
+                    .map(|t| format!(" ({t:.0} ticks)"))
+                    .unwrap_or_default()
+            ),
+        }
     );
     let _ = writeln!(
         o,
-        "  throughput      {:.1} sheets/min (bound {:.1}, set by {}; {:.0} %)",
-        r.throughput_ppm,
-        r.throughput_bound_ppm,
-        r.bound_limited_by,
-        100.0 * r.throughput_ppm / r.throughput_bound_ppm.max(1e-9)
+        "  throughput      {}",
+        match r.throughput_ppm {
+            Some(ppm) => format!(
+                "{ppm:.1} sheets/min (bound {:.1}, set by {}; {:.0} %)",
+                r.throughput_bound_ppm,
+                r.bound_limited_by,
+                100.0 * ppm / r.throughput_bound_ppm.max(1e-9)
+            ),
+            None => format!(
+                "n/a: fewer than 2 sheets planned (bound {:.1}, set by {})",
+                r.throughput_bound_ppm, r.bound_limited_by
+            ),
+        }
     );
     for c in &r.cycles {
         let _ = writeln!(
@@ -310,6 +347,13 @@ pub fn human(s: &LoadedScenario, r: &PlanJson) -> String {
         "  in order        {}",
         if r.in_order { "yes" } else { "NO" }
     );
+    if r.fallbacks > 0 {
+        let _ = writeln!(
+            o,
+            "  fallbacks       {} (sheets whose search planner.max_evaluations or deadline_us cut short)",
+            r.fallbacks
+        );
+    }
     let _ = writeln!(o, "  violations      {}", r.violations);
     for v in &r.violation_list {
         let _ = writeln!(o, "    {v}");

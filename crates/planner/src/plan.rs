@@ -49,7 +49,8 @@ pub struct SheetPlan {
     pub feed_ns: u64,
     /// Arrival of the lead edge in the output tray, ns.
     pub done_ns: u64,
-    /// Whether the deadline forced the fallback route.
+    /// Whether the candidate search was cut short (by `max_evaluations` or
+    /// the deadline), keeping the best candidate found so far.
     pub fallback: bool,
     /// Candidate routes evaluated.
     pub evaluations: usize,
