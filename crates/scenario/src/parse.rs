@@ -51,6 +51,10 @@ fn spanned(text: &str, e: ron::error::SpannedError, path: String) -> Problem {
 }
 
 fn message(code: &ron::Error) -> String {
+    if matches!(code, ron::Error::ExceededRecursionLimit) {
+        // ron's own text advises on its Rust API.
+        return "values nested too deeply (ron's limit: 128 recursion steps)".into();
+    }
     let text = code.to_string();
     let suggestion = match code {
         ron::Error::NoSuchStructField {

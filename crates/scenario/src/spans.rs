@@ -5,8 +5,34 @@
 //!
 //! Only the shape of the syntax is read (brackets, fields, literals); the
 //! real parse is `ron`'s. A document `ron` accepts is always indexed.
+//!
+//! Values nest at most [`MAX_DEPTH`] levels deep: deeper text is reported
+//! ([`ShapeError::TooDeep`]) instead of overflowing the stack.
 
 use std::ops::Range;
+
+/// Deepest nesting of values indexed: 128 (the document's top value is
+/// level 1, each `(`, `[` or `{` opens one more). `ron`'s own limit (128
+/// recursion steps, at least one per level) is reached first on any
+/// document it could read, so every document `ron` accepts is indexed.
+pub const MAX_DEPTH: usize = 128;
+
+/// Why a text cannot be indexed.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ShapeError {
+    /// Its shape cannot be followed (`ron` reports the syntax error itself).
+    #[error("not a well-formed RON value")]
+    Unfollowable,
+    /// Values nest deeper than [`MAX_DEPTH`].
+    #[error("values nested more than {MAX_DEPTH} levels deep")]
+    TooDeep {
+        /// Byte offset of the value that crosses the limit.
+        offset: usize,
+        /// Field path of the innermost enclosing value with a short path
+        /// (a path through 128 lists is no help to read).
+        path: String,
+    },
+}
 
 /// One indexed value.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -30,14 +56,15 @@ impl SpanIndex {
     /// Indexes `text`; `None` if its shape cannot be followed (then `ron`
     /// reports the syntax error itself).
     pub fn new(text: &str) -> Option<SpanIndex> {
-        let mut p = Scanner {
-            s: text.as_bytes(),
-            i: 0,
-            out: Vec::new(),
-        };
+        SpanIndex::build(text).ok()
+    }
+
+    /// Indexes `text`, telling why it cannot be.
+    pub fn build(text: &str) -> Result<SpanIndex, ShapeError> {
+        let mut p = Scanner::new(text);
         p.skip_trivia();
-        p.value(String::new(), true)?;
-        Some(SpanIndex { entries: p.out })
+        p.top(String::new(), true)?;
+        Ok(SpanIndex { entries: p.out })
     }
 
     /// The entry at exactly `path`.
@@ -67,13 +94,51 @@ impl SpanIndex {
     }
 }
 
+/// Checks that `text` is one value (e.g. a `--set` value): its shape is
+/// followed to the end, no deeper than [`MAX_DEPTH`]. Offsets in the error
+/// are in `text`.
+pub fn check_value(text: &str) -> Result<(), ShapeError> {
+    let mut p = Scanner::new(text);
+    p.skip_trivia();
+    p.top(String::new(), false)?;
+    p.skip_trivia();
+    if p.i < p.s.len() {
+        return Err(ShapeError::Unfollowable);
+    }
+    Ok(())
+}
+
+/// Longest path named by [`ShapeError::TooDeep`].
+const SHORT_PATH: usize = 60;
+
 struct Scanner<'a> {
     s: &'a [u8],
     i: usize,
     out: Vec<Entry>,
+    /// Entries (indices in `out`) of the values being read, outermost first.
+    open: Vec<usize>,
+    /// Set when the nesting crosses [`MAX_DEPTH`].
+    too_deep: Option<ShapeError>,
 }
 
-impl Scanner<'_> {
+impl<'a> Scanner<'a> {
+    fn new(text: &'a str) -> Self {
+        Scanner {
+            s: text.as_bytes(),
+            i: 0,
+            out: Vec::new(),
+            open: Vec::new(),
+            too_deep: None,
+        }
+    }
+
+    /// The top value, with the reason for a failure.
+    fn top(&mut self, path: String, root: bool) -> Result<(), ShapeError> {
+        match self.value(path, root) {
+            Some(()) => Ok(()),
+            None => Err(self.too_deep.take().unwrap_or(ShapeError::Unfollowable)),
+        }
+    }
     fn peek(&self) -> Option<u8> {
         self.s.get(self.i).copied()
     }
@@ -130,8 +195,44 @@ impl Scanner<'_> {
 
     /// One value at `path`; `root` marks the document's top value.
     fn value(&mut self, path: String, root: bool) -> Option<()> {
-        let start = self.i;
+        if self.open.len() >= MAX_DEPTH {
+            let path = self.deep_path();
+            self.too_deep = Some(ShapeError::TooDeep {
+                offset: self.i,
+                path,
+            });
+            return None;
+        }
         let slot = self.out.len();
+        self.open.push(slot);
+        let read = self.value_at(slot, path, root);
+        self.open.pop();
+        read
+    }
+
+    /// A short path for the value nested too deep: the field holding the
+    /// innermost values without their list or tuple indices, or else the
+    /// innermost enclosing value with a short path.
+    fn deep_path(&self) -> String {
+        let open = |k: &usize| self.out[*k].path.as_str();
+        let mut field = self.open.last().map_or("", open);
+        while let Some(cut) = field.strip_suffix(']').and_then(|f| f.rfind('[')) {
+            field = &field[..cut];
+        }
+        if field.len() <= SHORT_PATH {
+            return field.to_string();
+        }
+        self.open
+            .iter()
+            .rev()
+            .map(open)
+            .find(|p| p.len() <= SHORT_PATH)
+            .unwrap_or("")
+            .to_string()
+    }
+
+    fn value_at(&mut self, slot: usize, path: String, root: bool) -> Option<()> {
+        let start = self.i;
         self.out.push(Entry {
             path: path.clone(),
             span: start..start,
@@ -342,5 +443,22 @@ Scenario(
             "jobs[1].release"
         );
         assert!(idx.get("").unwrap().struct_close.is_some());
+    }
+
+    #[test]
+    fn nesting_is_indexed_to_max_depth_and_refused_past_it() {
+        let nest = |n: usize| format!("{}{}", "[".repeat(n), "]".repeat(n));
+        assert_eq!(check_value(&nest(MAX_DEPTH)), Ok(()));
+        let Err(ShapeError::TooDeep { offset, path }) = check_value(&nest(MAX_DEPTH + 1)) else {
+            panic!("too deep")
+        };
+        assert_eq!((offset, path.as_str()), (MAX_DEPTH, ""));
+        let text = format!("Scenario(jobs: [(id: {})])", nest(100_000));
+        let Err(ShapeError::TooDeep { offset, path }) = SpanIndex::build(&text) else {
+            panic!("too deep")
+        };
+        assert_eq!(path, "jobs[0].id");
+        assert_eq!(offset, "Scenario(jobs: [(id: ".len() + MAX_DEPTH - 3);
+        assert_eq!(check_value("1 2"), Err(ShapeError::Unfollowable));
     }
 }
