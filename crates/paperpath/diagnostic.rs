@@ -47,6 +47,7 @@ impl FileDiagnostic {
         let labels = first
             .and_then(|p| {
                 p.span
+                    .filter(|&(s, _)| snippet_fits(&err.text, s))
                     .map(|(s, n)| LabeledSpan::new_with_span(Some(label(p)), (s, n)))
             })
             .into_iter()
@@ -73,6 +74,24 @@ impl FileDiagnostic {
             help,
         }
     }
+}
+
+/// Longest source line shown in a snippet, bytes: a generated file's line
+/// of 100 000 brackets is not worth a screenful (the headline locates it).
+const MAX_SNIPPET_LINE: usize = 1000;
+
+/// Whether the line holding byte `at` of `text` is short enough to show.
+fn snippet_fits(text: &str, at: usize) -> bool {
+    let at = at.min(text.len());
+    let start = text.as_bytes()[..at]
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |i| i + 1);
+    let end = text.as_bytes()[at..]
+        .iter()
+        .position(|&b| b == b'\n')
+        .map_or(text.len(), |i| at + i);
+    end - start <= MAX_SNIPPET_LINE
 }
 
 fn label(p: &scenario::Problem) -> String {

@@ -34,7 +34,8 @@ pub struct Problem {
 pub struct LoadError {
     /// The file at fault.
     pub file: PathBuf,
-    /// Its text (after `--set` overrides), for rendering snippets.
+    /// Its text as in the file (before `--set` overrides: spans of problems
+    /// are mapped back to it), for rendering snippets.
     pub text: String,
     /// Kind of failure.
     pub kind: ErrorKind,

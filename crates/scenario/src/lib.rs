@@ -8,6 +8,7 @@
 
 mod check;
 mod error;
+mod fixture_ref;
 mod load;
 mod overrides;
 mod parse;

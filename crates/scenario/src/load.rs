@@ -1,10 +1,11 @@
 //! Loading fixture and scenario files: read, override, parse, validate.
 
 use crate::error::{ErrorKind, LoadError, Problem, line_col};
-use crate::overrides::{Override, apply};
+use crate::fixture_ref::{FixtureError, resolve_fixture};
+use crate::overrides::{ApplyError, Override, apply};
 use crate::parse::{DocKind, at_path, detect, from_str};
-use crate::spans::SpanIndex;
-use crate::spec::{FixtureRef, Scenario};
+use crate::spans::{ShapeError, SpanIndex};
+use crate::spec::Scenario;
 use std::path::{Path, PathBuf};
 use topology::{FixtureSpec, PaperPath};
 
@@ -47,43 +48,52 @@ pub fn load(file: &Path, overrides: &[Override]) -> Result<Document, LoadError> 
 /// Loads a document from `text` as if read from `file` (relative fixture
 /// paths resolve against `file`'s directory).
 pub fn load_str(file: &Path, text: &str, overrides: &[Override]) -> Result<Document, LoadError> {
-    let (text, written) = apply(text, overrides).map_err(|message| LoadError {
-        file: file.to_path_buf(),
-        text: text.to_string(),
-        kind: ErrorKind::Override,
-        problems: vec![Problem {
-            span: None,
-            line_col: None,
-            path: String::new(),
-            message,
-        }],
-    })?;
+    let applied = match apply(text, overrides) {
+        Ok(applied) => applied,
+        Err(e) => {
+            if matches!(e, ApplyError::Unindexable(_)) {
+                // The file's own error says more than "cannot apply".
+                load_str(file, text, &[])?;
+            }
+            return Err(LoadError {
+                file: file.to_path_buf(),
+                text: text.to_string(),
+                kind: ErrorKind::Override,
+                problems: vec![Problem {
+                    span: None,
+                    line_col: None,
+                    path: String::new(),
+                    message: e.to_string(),
+                }],
+            });
+        }
+    };
     let fail = |kind, problems: Vec<Problem>| LoadError {
         file: file.to_path_buf(),
-        text: text.clone(),
+        text: text.to_string(),
         kind,
-        problems: blame_overrides(problems, &written, overrides),
+        problems: applied.blame(text, problems, overrides),
     };
-    let index = SpanIndex::new(&text);
-    match detect(&text, index.as_ref()) {
+    let edited = applied.text.as_str();
+    let index = index_of(edited).map_err(|p| fail(ErrorKind::Syntax, vec![p]))?;
+    match detect(edited, index.as_ref()) {
         Some(DocKind::Fixture) => {
-            let spec: FixtureSpec =
-                from_str(&text).map_err(|p| fail(ErrorKind::Syntax, vec![p]))?;
-            let paper_path = validate_fixture(&spec, &text, index.as_ref())
-                .map_err(|p| fail(ErrorKind::Invalid, p))?;
-            Ok(Document::Fixture(Box::new(LoadedFixture {
-                spec,
-                paper_path,
-                origin: file.display().to_string(),
-            })))
+            let fixture =
+                fixture_from(file, edited, index.as_ref()).map_err(|(k, p)| fail(k, p))?;
+            Ok(Document::Fixture(Box::new(fixture)))
         }
         Some(DocKind::Scenario) => {
             let scenario: Scenario =
-                from_str(&text).map_err(|p| fail(ErrorKind::Syntax, vec![p]))?;
-            let fixture = resolve_fixture(file, &scenario.fixture, &text, index.as_ref())?;
-            let problems: Vec<Problem> = crate::check::check(&scenario, &fixture.paper_path)
+                from_str(edited).map_err(|p| fail(ErrorKind::Syntax, vec![p]))?;
+            let fixture = resolve_fixture(file, &scenario.fixture, edited, index.as_ref())
+                .map_err(|e| match e {
+                    FixtureError::Here(kind, problems) => fail(kind, problems),
+                    FixtureError::File(e) => *e,
+                })?;
+            let found = crate::check::check(&scenario, &fixture.paper_path);
+            let problems: Vec<Problem> = found
                 .into_iter()
-                .map(|(path, message)| at_path(&text, index.as_ref(), &path, message))
+                .map(|(path, message)| at_path(edited, index.as_ref(), &path, message))
                 .collect();
             if !problems.is_empty() {
                 return Err(fail(ErrorKind::Invalid, problems));
@@ -93,15 +103,49 @@ pub fn load_str(file: &Path, text: &str, overrides: &[Override]) -> Result<Docum
                 fixture,
             })))
         }
-        None => Err(fail(
-            ErrorKind::Syntax,
-            vec![Problem {
-                span: Some((0, text.len().min(1))),
-                line_col: Some((1, 1)),
-                path: String::new(),
-                message: "expected a `Fixture(...)` or a `Scenario(...)`".into(),
-            }],
-        )),
+        None => Err(fail(ErrorKind::Syntax, vec![not_a_document(edited)])),
+    }
+}
+
+/// The fixture in `text`, parsed and validated; else the problems, in `text`.
+pub(crate) fn fixture_from(
+    file: &Path,
+    text: &str,
+    index: Option<&SpanIndex>,
+) -> Result<LoadedFixture, (ErrorKind, Vec<Problem>)> {
+    let spec: FixtureSpec = from_str(text).map_err(|p| (ErrorKind::Syntax, vec![p]))?;
+    let paper_path = validate_fixture(&spec, text, index).map_err(|p| (ErrorKind::Invalid, p))?;
+    Ok(LoadedFixture {
+        spec,
+        paper_path,
+        origin: file.display().to_string(),
+    })
+}
+
+/// The span index of `text`: `None` if its shape cannot be followed (`ron`
+/// then reports the syntax error), a problem if it nests too deep.
+pub(crate) fn index_of(text: &str) -> Result<Option<SpanIndex>, Problem> {
+    match SpanIndex::build(text) {
+        Ok(index) => Ok(Some(index)),
+        Err(e) => match &e {
+            ShapeError::Unfollowable => Ok(None),
+            ShapeError::TooDeep { offset, path } => Err(Problem {
+                span: Some((*offset, 1)),
+                line_col: Some(line_col(text, *offset)),
+                path: path.clone(),
+                message: e.to_string(),
+            }),
+        },
+    }
+}
+
+/// A document that is neither a fixture nor a scenario.
+pub(crate) fn not_a_document(text: &str) -> Problem {
+    Problem {
+        span: Some((0, text.len().min(1))),
+        line_col: Some((1, 1)),
+        path: String::new(),
+        message: "expected a `Fixture(...)` or a `Scenario(...)`".into(),
     }
 }
 
@@ -145,7 +189,7 @@ pub fn scenario_from_str(
     }
 }
 
-fn read(file: &Path) -> Result<String, LoadError> {
+pub(crate) fn read(file: &Path) -> Result<String, LoadError> {
     std::fs::read_to_string(file).map_err(|e| LoadError {
         file: file.to_path_buf(),
         text: String::new(),
@@ -159,7 +203,7 @@ fn read(file: &Path) -> Result<String, LoadError> {
     })
 }
 
-fn validate_fixture(
+pub(crate) fn validate_fixture(
     spec: &FixtureSpec,
     text: &str,
     index: Option<&SpanIndex>,
@@ -170,104 +214,6 @@ fn validate_fixture(
             .map(|e| at_path(text, index, &e.path, e.message))
             .collect()
     })
-}
-
-fn resolve_fixture(
-    file: &Path,
-    fixture: &FixtureRef,
-    text: &str,
-    index: Option<&SpanIndex>,
-) -> Result<LoadedFixture, LoadError> {
-    let here = |message: String| LoadError {
-        file: file.to_path_buf(),
-        text: text.to_string(),
-        kind: ErrorKind::Invalid,
-        problems: vec![at_path(text, index, "fixture", message)],
-    };
-    match fixture {
-        FixtureRef::Builtin(name) => {
-            let spec = topology::parc::builtin(name).ok_or_else(|| {
-                here(format!(
-                    "no built-in fixture '{name}' (built-ins: {})",
-                    topology::parc::BUILTINS.join(", ")
-                ))
-            })?;
-            let paper_path = PaperPath::build(&spec)
-                .map_err(|e| here(format!("built-in fixture '{name}' is invalid: {e}")))?;
-            Ok(LoadedFixture {
-                spec,
-                paper_path,
-                origin: format!("builtin:{name}"),
-            })
-        }
-        FixtureRef::Path(rel) => {
-            let base = file.parent().unwrap_or(Path::new("."));
-            let target = base.join(rel);
-            if !target.exists() {
-                return Err(here(format!(
-                    "fixture file '{}' does not exist",
-                    target.display()
-                )));
-            }
-            match load(&target, &[])? {
-                Document::Fixture(f) => Ok(*f),
-                Document::Scenario(_) => Err(here(format!(
-                    "'{}' is a scenario, not a fixture",
-                    target.display()
-                ))),
-            }
-        }
-        FixtureRef::Inline(spec) => {
-            let paper_path = validate_fixture(spec, text, index).map_err(|problems| LoadError {
-                file: file.to_path_buf(),
-                text: text.to_string(),
-                kind: ErrorKind::Invalid,
-                problems: problems
-                    .into_iter()
-                    .map(|mut p| {
-                        p.path = format!("fixture.Inline.{}", p.path);
-                        let relocated = at_path(text, index, &p.path, p.message.clone());
-                        Problem {
-                            path: p.path,
-                            ..relocated
-                        }
-                    })
-                    .collect(),
-            })?;
-            Ok(LoadedFixture {
-                spec: (**spec).clone(),
-                paper_path,
-                origin: format!("{} (inline)", file.display()),
-            })
-        }
-    }
-}
-
-/// Problems located inside text a `--set` wrote are reported against the
-/// override, not a position the user never wrote.
-fn blame_overrides(
-    problems: Vec<Problem>,
-    written: &[(usize, usize)],
-    overrides: &[Override],
-) -> Vec<Problem> {
-    problems
-        .into_iter()
-        .map(|p| match p.span {
-            Some((at, _)) => match written
-                .iter()
-                .position(|&(s, n)| at >= s && at < s + n.max(1))
-            {
-                Some(k) => Problem {
-                    span: None,
-                    line_col: None,
-                    message: format!("--set {}: {}", overrides[k], p.message),
-                    ..p
-                },
-                None => p,
-            },
-            None => p,
-        })
-        .collect()
 }
 
 /// 1-based line and column of a byte offset (re-exported for renderers).

@@ -2,7 +2,8 @@
 //! the span index, so that any field (enums included) can be set with RON
 //! syntax and every later error still has a position.
 
-use crate::spans::SpanIndex;
+use crate::error::{Problem, line_col};
+use crate::spans::{ShapeError, SpanIndex, check_value};
 
 /// One `--set` override.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -40,43 +41,213 @@ impl Override {
     }
 }
 
+/// Longest value shown in messages; longer ones are cut with `…`.
+const SHOWN_VALUE: usize = 40;
+
 impl std::fmt::Display for Override {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}={}", self.path, self.value)
+        write!(f, "{}={}", self.path, shown(&self.value))
     }
 }
 
-/// Applies `overrides` in order; returns the new text and the byte ranges
-/// the overrides wrote, or a message naming the override that cannot apply.
-pub fn apply(text: &str, overrides: &[Override]) -> Result<(String, Vec<(usize, usize)>), String> {
+/// `value` for a message: cut to [`SHOWN_VALUE`] characters with `…`.
+pub(crate) fn shown(value: &str) -> std::borrow::Cow<'_, str> {
+    match value.char_indices().nth(SHOWN_VALUE) {
+        Some((cut, _)) => format!("{}…", &value[..cut]).into(),
+        None => value.into(),
+    }
+}
+
+/// Why overrides cannot be applied.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ApplyError {
+    /// The text does not parse, so the override cannot be placed: the
+    /// file's own error is the one to report.
+    #[error("--set {0}: the file does not parse, fix it first")]
+    Unindexable(Override),
+    /// An override cannot apply; the message names it.
+    #[error("{0}")]
+    Bad(String),
+}
+
+/// One applied edit: at byte `at` of the text before it, `removed` bytes
+/// replaced by `inserted` bytes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Edit {
+    at: usize,
+    removed: usize,
+    inserted: usize,
+}
+
+/// Text with overrides applied, and the edits that map its offsets back to
+/// the file's.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Applied {
+    /// The text after every override.
+    pub text: String,
+    edits: Vec<Edit>,
+}
+
+/// Applies `overrides` in order.
+pub fn apply(text: &str, overrides: &[Override]) -> Result<Applied, ApplyError> {
     let mut text = text.to_string();
-    let mut written: Vec<(usize, usize)> = Vec::new();
+    let mut edits = Vec::new();
     for o in overrides {
-        let index = SpanIndex::new(&text)
-            .ok_or_else(|| format!("--set {o}: the file does not parse, fix it first"))?;
-        let (at, remove, insert) =
-            edit(&index, &text, &o.path, &o.value).map_err(|m| format!("--set {o}: {m}"))?;
-        text.replace_range(at..at + remove, &insert);
-        let delta = insert.len() as isize - remove as isize;
-        for w in &mut written {
-            if w.0 >= at {
-                w.0 = (w.0 as isize + delta) as usize;
-            }
-        }
-        written.push((at, insert.len()));
+        check_value(&o.value)
+            .map_err(|e| ApplyError::Bad(format!("--set {o}: {}", value_error(&e))))?;
+        let index = SpanIndex::new(&text).ok_or_else(|| ApplyError::Unindexable(o.clone()))?;
+        let plan = edit(&index, &text, &o.path, &o.value)
+            .map_err(|m| ApplyError::Bad(format!("--set {o}: {m}")))?;
+        text.replace_range(plan.at..plan.at + plan.remove, &plan.insert);
+        edits.push(Edit {
+            at: plan.at,
+            removed: plan.remove,
+            inserted: plan.insert.len(),
+        });
     }
-    Ok((text, written))
+    Ok(Applied { text, edits })
 }
 
-/// The edit for one override: (offset, bytes to remove, text to insert).
-fn edit(
-    index: &SpanIndex,
+/// What is wrong with a `--set` value, in words.
+pub(crate) fn value_error(e: &ShapeError) -> String {
+    match e {
+        ShapeError::Unfollowable => {
+            "the value is not one RON value (unbalanced brackets or quotes, or text after it?)"
+                .into()
+        }
+        ShapeError::TooDeep { .. } => e.to_string(),
+    }
+}
+
+/// `text` with `path` set to `value` as `--set` would set it (the value
+/// must be one RON value), and the byte range of the value in it; or why
+/// the path cannot be set.
+pub(crate) fn try_set(
     text: &str,
     path: &str,
     value: &str,
-) -> Result<(usize, usize, String), String> {
+) -> Result<(String, std::ops::Range<usize>), String> {
+    let index = SpanIndex::new(text).ok_or("the file does not parse")?;
+    let plan = edit(&index, text, path, value)?;
+    let mut out = text.to_string();
+    out.replace_range(plan.at..plan.at + plan.remove, &plan.insert);
+    let start = plan.at + plan.value_at;
+    Ok((out, start..start + value.len()))
+}
+
+/// One override's edit: at byte `at`, `remove` bytes replaced by `insert`,
+/// whose byte `value_at` starts the value.
+struct Plan {
+    at: usize,
+    remove: usize,
+    insert: String,
+    value_at: usize,
+}
+
+impl Applied {
+    /// Offset `o` of the text as it was in the file: `Ok` if the file has
+    /// it, `Err((k, at))` if override `k` wrote it (`at`: where the edit
+    /// is in the file).
+    fn origin(&self, mut o: usize) -> Result<usize, (usize, usize)> {
+        let mut written = None;
+        for (k, e) in self.edits.iter().enumerate().rev() {
+            if o >= e.at + e.inserted {
+                o = o - e.inserted + e.removed;
+            } else if o >= e.at {
+                written.get_or_insert(k);
+                o = e.at;
+            }
+        }
+        match written {
+            Some(k) => Err((k, o)),
+            None => Ok(o),
+        }
+    }
+
+    /// `(override, start, end)`: the byte ranges of [`Applied::text`] each
+    /// override wrote (what later overrides left of it).
+    fn written(&self) -> Vec<(usize, usize, usize)> {
+        let mut ranges: Vec<(usize, usize, usize)> = Vec::new();
+        for (k, m) in self.edits.iter().enumerate() {
+            let grow = m.inserted as isize - m.removed as isize;
+            let moved = |o: usize| (o as isize + grow) as usize;
+            ranges.retain(|&(_, s, e)| !(m.at <= s && e <= m.at + m.removed));
+            for r in &mut ranges {
+                if m.at + m.removed <= r.1 {
+                    (r.1, r.2) = (moved(r.1), moved(r.2));
+                } else if m.at < r.2 {
+                    (r.1, r.2) = (r.1.min(m.at), moved(r.2.max(m.at + m.removed)));
+                }
+            }
+            ranges.push((k, m.at, m.at + m.inserted));
+        }
+        ranges
+    }
+
+    /// `problems` found in [`Applied::text`], located in the file's `text`:
+    /// a problem in text a `--set` wrote is reported against the override,
+    /// with no position in a file that never held that text; one whose
+    /// value holds an override's text says so.
+    pub fn blame(
+        &self,
+        text: &str,
+        problems: Vec<Problem>,
+        overrides: &[Override],
+    ) -> Vec<Problem> {
+        if self.edits.is_empty() {
+            return problems;
+        }
+        let written = self.written();
+        problems
+            .into_iter()
+            .map(|p| {
+                let Some((start, len)) = p.span else { return p };
+                // ron places some errors at the blank before the bad value.
+                let rest = self.text.get(start..).unwrap_or("");
+                let first = start + (rest.len() - rest.trim_start().len());
+                let end = start + len;
+                match self.origin(first) {
+                    Err((k, _)) => Problem {
+                        span: None,
+                        line_col: None,
+                        message: format!("--set {}: {}", overrides[k], p.message),
+                        ..p
+                    },
+                    Ok(_) => {
+                        let from = self.origin(start).unwrap_or_else(|(_, at)| at);
+                        let to = self.origin(end).unwrap_or_else(|(_, at)| at).max(from + 1);
+                        let inside = written
+                            .iter()
+                            .filter(|&&(_, s, e)| s < end && start < e)
+                            .map(|&(k, _, _)| format!("--set {}", overrides[k]))
+                            .collect::<Vec<_>>();
+                        let message = if inside.is_empty() {
+                            p.message
+                        } else {
+                            format!("{} (with {})", p.message, inside.join(", "))
+                        };
+                        Problem {
+                            span: Some((from, (to - from).min(text.len().saturating_sub(from)))),
+                            line_col: Some(line_col(text, from)),
+                            message,
+                            ..p
+                        }
+                    }
+                }
+            })
+            .collect()
+    }
+}
+
+/// The edit for one override.
+fn edit(index: &SpanIndex, text: &str, path: &str, value: &str) -> Result<Plan, String> {
     if let Some(e) = index.get(path) {
-        return Ok((e.span.start, e.span.end - e.span.start, value.to_string()));
+        return Ok(Plan {
+            at: e.span.start,
+            remove: e.span.end - e.span.start,
+            insert: value.to_string(),
+            value_at: 0,
+        });
     }
     // Missing: the field is defaulted. Create it (and missing parents) in
     // the nearest struct that exists.
@@ -127,7 +298,15 @@ fn edit(
             } else {
                 ", "
             };
-            return Ok((close, 0, format!("{sep}{}", nest(&segments, value))));
+            let insert = format!("{sep}{}", nest(&segments, value));
+            // `nest` closes one `(` per segment after the first.
+            let value_at = insert.len() - value.len() - (segments.len() - 1);
+            return Ok(Plan {
+                at: close,
+                remove: 0,
+                insert,
+                value_at,
+            });
         }
         if parent.is_empty() {
             return Err(format!("'{path}' is not in the file"));
@@ -150,7 +329,9 @@ mod tests {
     use super::*;
 
     fn set(text: &str, o: &str) -> Result<String, String> {
-        apply(text, &[Override::parse(o).unwrap()]).map(|(t, _)| t)
+        apply(text, &[Override::parse(o).unwrap()])
+            .map(|a| a.text)
+            .map_err(|e| e.to_string())
     }
 
     #[test]
