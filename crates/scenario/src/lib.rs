@@ -14,6 +14,7 @@ mod overrides;
 mod parse;
 pub mod spans;
 pub mod spec;
+mod study;
 pub mod write;
 
 pub use error::{ErrorKind, LoadError, Problem};

@@ -90,7 +90,8 @@ pub fn load_str(file: &Path, text: &str, overrides: &[Override]) -> Result<Docum
                     FixtureError::Here(kind, problems) => fail(kind, problems),
                     FixtureError::File(e) => *e,
                 })?;
-            let found = crate::check::check(&scenario, &fixture.paper_path);
+            let mut found = crate::check::check(&scenario, &fixture.paper_path);
+            found.extend(crate::study::check(&scenario.study, edited));
             let problems: Vec<Problem> = found
                 .into_iter()
                 .map(|(path, message)| at_path(edited, index.as_ref(), &path, message))
