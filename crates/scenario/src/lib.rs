@@ -8,11 +8,13 @@
 
 mod check;
 mod error;
+mod fixture_ref;
 mod load;
 mod overrides;
 mod parse;
 pub mod spans;
 pub mod spec;
+mod study;
 pub mod write;
 
 pub use error::{ErrorKind, LoadError, Problem};
