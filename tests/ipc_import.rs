@@ -502,3 +502,28 @@ fn a_tick_too_long_for_the_fixture_limits_writes_nothing() {
     );
     assert!(!out.exists(), "the import wrote files");
 }
+
+/// A tick far too short leaves lanes too short for any speed change: the
+/// import refuses it at `--tick-ms` before writing anything (`check` passed
+/// such a scenario, and `plan` then refused it without a location).
+#[test]
+fn a_tick_too_short_for_the_planner_to_time_a_route_writes_nothing() {
+    let Some(dir) = ipc_dir() else { return };
+    let out = std::env::temp_dir().join(format!("paperpath-ipc-short-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let run = Command::new(env!("CARGO_BIN_EXE_paperpath"))
+        .args(["import-ipc", "--tick-ms", "0.0001"])
+        .arg(dir.join("etipp-4engine.pddl"))
+        .arg(dir.join("instances/instance-15.pddl"))
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.contains("--tick-ms") && stderr.contains("can time no route"),
+        "{stderr}"
+    );
+    assert!(!out.exists(), "the import wrote files");
+}

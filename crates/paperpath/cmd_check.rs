@@ -51,6 +51,10 @@ pub struct Summary {
 /// Runs the subcommand.
 pub fn run(args: &CheckArgs) -> Result<(), CliError> {
     let doc = scenario::load(&args.file, &args.set).map_err(CliError::from)?;
+    if let Document::Scenario(s) = &doc {
+        let text = std::fs::read_to_string(&args.file).unwrap_or_default();
+        crate::plannable::check(&args.file, &text, &args.set, s)?;
+    }
     let summary = summarise(&doc);
     if args.json {
         outln!(

@@ -123,6 +123,26 @@ pub fn run(args: &ImportArgs) -> Result<(), CliError> {
             ),
         ));
     }
+    // Nor unless the planner can time a route for every kind of sheet: a
+    // tick far too short leaves lanes too short for any speed change.
+    if let (Some((_, imported)), Ok(paper_path)) =
+        (&scenario, topology::PaperPath::build(&fixture.fixture))
+    {
+        let loaded = scenario::LoadedScenario {
+            scenario: imported.scenario.clone(),
+            fixture: scenario::LoadedFixture {
+                spec: fixture.fixture.clone(),
+                paper_path,
+                origin: fixture_file.clone(),
+            },
+        };
+        if let Some((_, why)) = crate::plannable::unservable(&loaded).first() {
+            return Err(CliError::flag(
+                "--tick-ms",
+                format!("at {} ms per tick, {why}", args.tick_ms),
+            ));
+        }
+    }
     let created = create_dir(&args.output)?;
     if let Some((path, imported)) = &mut scenario {
         let at = |p: &Path| crate::pddl_plan::source_path(&args.output, p);

@@ -44,14 +44,23 @@ pub struct PlanArgs {
 }
 
 /// Loads the scenario named by the flags, or the embedded default.
+/// A scenario must be one the planner can serve (see [`crate::plannable`]).
 pub fn load(scenario: &Option<PathBuf>, set: &[Override]) -> Result<LoadedScenario, CliError> {
+    let embedded = "scenarios/default.ron (embedded)";
     let loaded = match scenario {
         Some(path) => scenario::load_scenario(path, set),
-        None => {
-            scenario::scenario_from_str("scenarios/default.ron (embedded)", DEFAULT_SCENARIO, set)
-        }
+        None => scenario::scenario_from_str(embedded, DEFAULT_SCENARIO, set),
+    }
+    .map_err(CliError::from)?;
+    let (file, text) = match scenario {
+        Some(path) => (
+            path.clone(),
+            std::fs::read_to_string(path).unwrap_or_default(),
+        ),
+        None => (PathBuf::from(embedded), DEFAULT_SCENARIO.to_string()),
     };
-    loaded.map_err(CliError::from)
+    crate::plannable::check(&file, &text, set, &loaded)?;
+    Ok(loaded)
 }
 
 /// Everything `plan` reports.

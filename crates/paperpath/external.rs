@@ -457,7 +457,9 @@ impl Planner for ExternalPlanner<'_> {
             .send(&json!({"type": "replan", "now_s": secs(now_ns),
             "failed": ids(self.path, &self.avoid), "withdrawn": withdrawn}));
         for (r, _) in pending {
-            match self.plan_from(&r, r.release_ns.max(now_ns)) {
+            // After `now` (as the built-in planner): a sheet fed at `now`
+            // counts as fed by a later re-plan at the same time.
+            match self.plan_from(&r, r.release_ns.max(now_ns.saturating_add(1))) {
                 Ok(p) => report.replanned.push(p),
                 Err(e) => report.unserved.push((r.id, e.to_string())),
             }

@@ -2,7 +2,7 @@
 
 use planner::{LawChoice, PlannerConfig, SheetId, SheetRequest};
 use scenario::{LawChoice as ScenarioLaw, LoadedScenario, Release};
-use topology::{Mark, ModuleKind, Side};
+use topology::ModuleKind;
 
 /// One request per sheet of every job, in job and page order.
 pub fn requests(s: &LoadedScenario) -> Vec<SheetRequest> {
@@ -14,14 +14,7 @@ pub fn requests(s: &LoadedScenario) -> Vec<SheetRequest> {
             .sheet_size(&job.sheet_size)
             .map_or(0.2794, |z| z.length_mm * 1e-3);
         for (page, sheet) in sheets.iter().enumerate() {
-            let mut marks = vec![Mark {
-                side: Side::Front,
-                ink: sheet.front,
-            }];
-            marks.extend(sheet.back.map(|ink| Mark {
-                side: Side::Back,
-                ink,
-            }));
+            let marks = crate::plannable::marks(sheet.front, sheet.back);
             let release_ms = match &job.release {
                 Release::At { t_ms } => *t_ms,
                 Release::Rate {

@@ -47,6 +47,7 @@ mod output;
 mod pddl_plan;
 mod plan_chart;
 mod plan_report;
+mod plannable;
 mod regions;
 
 use clap::Parser;

@@ -19,7 +19,7 @@ pub mod write;
 
 pub use error::{ErrorKind, LoadError, Problem};
 pub use load::{
-    Document, LoadedFixture, LoadedScenario, load, load_scenario, load_str, position,
+    Document, LoadedFixture, LoadedScenario, load, load_scenario, load_str, position, problems_at,
     scenario_from_str,
 };
 pub use overrides::Override;

@@ -108,6 +108,52 @@ pub fn load_str(file: &Path, text: &str, overrides: &[Override]) -> Result<Docum
     }
 }
 
+/// The error [`load_str`] gives for semantic problems, for `found` ((field
+/// path, message) pairs) in the document `text` of `file` loaded with
+/// `overrides`: each at its value's line and column, or blamed on the
+/// override that wrote it. For checks that need more than this crate knows
+/// (the binary's: can the planner time a route for every kind of sheet).
+pub fn problems_at(
+    file: &Path,
+    text: &str,
+    overrides: &[Override],
+    found: Vec<(String, String)>,
+) -> LoadError {
+    let unlocated = |found: Vec<(String, String)>| {
+        found
+            .into_iter()
+            .map(|(path, message)| Problem {
+                span: None,
+                line_col: None,
+                path,
+                message,
+            })
+            .collect()
+    };
+    let problems = match apply(text, overrides) {
+        Ok(applied) => {
+            let edited = applied.text.as_str();
+            match index_of(edited) {
+                Ok(index) => {
+                    let located = found
+                        .into_iter()
+                        .map(|(path, message)| at_path(edited, index.as_ref(), &path, message))
+                        .collect();
+                    applied.blame(text, located, overrides)
+                }
+                Err(_) => unlocated(found),
+            }
+        }
+        Err(_) => unlocated(found),
+    };
+    LoadError {
+        file: file.to_path_buf(),
+        text: text.to_string(),
+        kind: ErrorKind::Invalid,
+        problems,
+    }
+}
+
 /// The fixture in `text`, parsed and validated; else the problems, in `text`.
 pub(crate) fn fixture_from(
     file: &Path,
