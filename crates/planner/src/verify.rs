@@ -410,6 +410,8 @@ fn check_order(path: &PaperPath, plans: &[SheetPlan], v: &mut Vec<String>) {
             output_of.insert(p.id.job, p.output);
         }
     }
+    let planned: std::collections::BTreeSet<(usize, usize)> =
+        plans.iter().map(|p| (p.id.job, p.id.page)).collect();
     let mut by_output: BTreeMap<usize, Vec<&SheetPlan>> = BTreeMap::new();
     for p in plans {
         by_output.entry(p.output).or_default().push(p);
@@ -419,7 +421,10 @@ fn check_order(path: &PaperPath, plans: &[SheetPlan], v: &mut Vec<String>) {
         let mut finished: Vec<usize> = Vec::new();
         for w in list.windows(2) {
             let (a, b) = (w[0].id, w[1].id);
-            if a.job == b.job && b.page != a.page + 1 {
+            // The next page planned (a page with no plan, reported
+            // unplanned, leaves a gap, not a violation).
+            let skipped = |k: usize| planned.contains(&(a.job, k));
+            if a.job == b.job && (b.page <= a.page || (a.page + 1..b.page).any(skipped)) {
                 v.push(format!(
                     "output '{}': job {} page {} follows page {}",
                     path.modules[o].id, b.job, b.page, a.page

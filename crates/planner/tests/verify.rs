@@ -93,3 +93,32 @@ fn findings_come_in_the_same_order_on_every_call() {
         assert_eq!(verify(&path, &reqs, &plans, cfg.min_gap_m, true), first);
     }
 }
+
+/// A page with no plan (reported unplanned) leaves a gap at the output,
+/// not an order violation; pages that do leave out of order still are one.
+#[test]
+fn a_page_without_a_plan_is_a_gap_not_an_order_violation() {
+    let path = parc();
+    let (reqs, plans) = planned(&path);
+    assert!(plans.len() >= 4);
+    // Page 1 unplanned: its request and plan left out.
+    let keep = |id: planner::SheetId| id.page != 1;
+    let asked: Vec<SheetRequest> = reqs.iter().filter(|r| keep(r.id)).cloned().collect();
+    let kept: Vec<SheetPlan> = plans.iter().filter(|p| keep(p.id)).cloned().collect();
+    let findings = verify(&path, &asked, &kept, 0.02, true);
+    assert!(findings.is_empty(), "{findings:?}");
+    // Pages 2 and 3 swapped at the tray: out of order, gap or not.
+    let mut swapped = kept.clone();
+    let (i, k) = (
+        swapped.iter().position(|p| p.id.page == 2).expect("page 2"),
+        swapped.iter().position(|p| p.id.page == 3).expect("page 3"),
+    );
+    let (a, b) = (swapped[i].done_ns, swapped[k].done_ns);
+    swapped[i].done_ns = b;
+    swapped[k].done_ns = a;
+    let findings = verify(&path, &asked, &swapped, 0.02, true);
+    assert!(
+        findings.iter().any(|f| f.contains("page 2 follows page 3")),
+        "{findings:?}"
+    );
+}
