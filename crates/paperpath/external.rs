@@ -96,12 +96,20 @@ fn plan_external_with(
         .filter(|r| planned.iter().any(|p| p.id == r.id))
         .cloned()
         .collect();
-    let violations = planner::verify::verify(
+    // An imported machine shares lanes by its domain's rules, as for the
+    // built-in planner's plans (VAL checks the rest).
+    let sharing = if s.scenario.ipc.is_some() {
+        planner::verify::Sharing::Domain
+    } else {
+        planner::verify::Sharing::Fixture
+    };
+    let violations = planner::verify::verify_sharing(
         path,
         &asked,
         &planned,
         config.min_gap_m,
         config.forward_only,
+        sharing,
     );
     if let Some(first) = violations.first() {
         return Err(format!(
