@@ -480,27 +480,35 @@ fn the_binary_rejects_bad_pddl() {
     let _ = std::fs::remove_dir_all(&out);
 }
 
+/// Runs `import-ipc` with `--tick-ms tick` on the 4-engine machine (and
+/// `problem`, if given): it must be refused at `--tick-ms` with `words` in
+/// the message, writing nothing.
+fn tick_refused(dir: &Path, tick: &str, problem: Option<&str>, words: &str) {
+    let out =
+        std::env::temp_dir().join(format!("paperpath-ipc-tick-{tick}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_paperpath"));
+    cmd.args(["import-ipc", "--tick-ms", tick])
+        .arg(dir.join("etipp-4engine.pddl"));
+    if let Some(p) = problem {
+        cmd.arg(dir.join(p));
+    }
+    let run = cmd.arg("-o").arg(&out).output().unwrap();
+    assert_eq!(run.status.code(), Some(2), "--tick-ms {tick}");
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.contains("--tick-ms") && stderr.contains(words),
+        "{stderr}"
+    );
+    assert!(!out.exists(), "the import wrote files");
+}
+
 /// A tick so long that the imported lanes pass the fixture limits (over a
 /// kilometre) is refused before anything is written.
 #[test]
 fn a_tick_too_long_for_the_fixture_limits_writes_nothing() {
     let Some(dir) = ipc_dir() else { return };
-    let out = std::env::temp_dir().join(format!("paperpath-ipc-tick-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let run = Command::new(env!("CARGO_BIN_EXE_paperpath"))
-        .args(["import-ipc", "--tick-ms", "13"])
-        .arg(dir.join("etipp-4engine.pddl"))
-        .arg("-o")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert_eq!(run.status.code(), Some(2));
-    let stderr = String::from_utf8_lossy(&run.stderr);
-    assert!(
-        stderr.contains("--tick-ms") && stderr.contains("at most"),
-        "{stderr}"
-    );
-    assert!(!out.exists(), "the import wrote files");
+    tick_refused(&dir, "13", None, "at most");
 }
 
 /// A tick far too short leaves lanes too short for any speed change: the
@@ -509,21 +517,10 @@ fn a_tick_too_long_for_the_fixture_limits_writes_nothing() {
 #[test]
 fn a_tick_too_short_for_the_planner_to_time_a_route_writes_nothing() {
     let Some(dir) = ipc_dir() else { return };
-    let out = std::env::temp_dir().join(format!("paperpath-ipc-short-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let run = Command::new(env!("CARGO_BIN_EXE_paperpath"))
-        .args(["import-ipc", "--tick-ms", "0.0001"])
-        .arg(dir.join("etipp-4engine.pddl"))
-        .arg(dir.join("instances/instance-15.pddl"))
-        .arg("-o")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert_eq!(run.status.code(), Some(2));
-    let stderr = String::from_utf8_lossy(&run.stderr);
-    assert!(
-        stderr.contains("--tick-ms") && stderr.contains("can time no route"),
-        "{stderr}"
+    tick_refused(
+        &dir,
+        "0.0001",
+        Some("instances/instance-15.pddl"),
+        "can time no route",
     );
-    assert!(!out.exists(), "the import wrote files");
 }

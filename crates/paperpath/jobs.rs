@@ -14,7 +14,7 @@ pub fn requests(s: &LoadedScenario) -> Vec<SheetRequest> {
             .sheet_size(&job.sheet_size)
             .map_or(0.2794, |z| z.length_mm * 1e-3);
         for (page, sheet) in sheets.iter().enumerate() {
-            let marks = crate::plannable::marks(sheet.front, sheet.back);
+            let marks = topology::Mark::sheet(sheet.front, sheet.back);
             let release_ms = match &job.release {
                 Release::At { t_ms } => *t_ms,
                 Release::Rate {

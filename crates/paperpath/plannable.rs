@@ -11,7 +11,7 @@ use crate::error::CliError;
 use planner::{BuiltinPlanner, SheetId, SheetRequest};
 use scenario::{LoadedScenario, Override};
 use std::path::Path;
-use topology::{Ink, Mark, Side};
+use topology::Mark;
 
 /// The kinds of sheet no route the planner can time serves: (field path of
 /// the job's sheets, message), one per job.
@@ -30,7 +30,7 @@ pub fn unservable(s: &LoadedScenario) -> Vec<(String, String)> {
             .filter(|&(front, back)| {
                 let r = SheetRequest {
                     id: SheetId { job: j, page: 0 },
-                    marks: marks(front, back),
+                    marks: Mark::sheet(front, back),
                     feeder: job.feeder.as_deref().and_then(|id| path.module(id)),
                     output: job.output.as_deref().and_then(|id| path.module(id)),
                     release_ns: 0,
@@ -57,19 +57,6 @@ pub fn unservable(s: &LoadedScenario) -> Vec<(String, String)> {
         }
     }
     out
-}
-
-/// The images of a sheet: front, then back if any.
-pub fn marks(front: Ink, back: Option<Ink>) -> Vec<Mark> {
-    let mut marks = vec![Mark {
-        side: Side::Front,
-        ink: front,
-    }];
-    marks.extend(back.map(|ink| Mark {
-        side: Side::Back,
-        ink,
-    }));
-    marks
 }
 
 /// [`unservable`] as bad input located in the scenario's text (`text` of

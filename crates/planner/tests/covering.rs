@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{Job, requests};
+use common::{Job, MIXED, requests, steady_ppm};
 use planner::verify::verify;
 use planner::{BuiltinPlanner, PlannerConfig, SheetPlan, plan_stream, throughput_bound};
 use topology::{Ink, PaperPath};
@@ -15,31 +15,12 @@ use topology::{Ink, PaperPath};
 /// The mixed job's pattern with its seventh sheet colour in every other
 /// block of 8 (mono in the others).
 fn pattern16(n: usize) -> Vec<(Ink, Option<Ink>)> {
-    use Ink::{Colour as C, Mono as M};
-    let block = [
-        (M, None),
-        (C, None),
-        (M, Some(M)),
-        (C, Some(M)),
-        (M, None),
-        (C, Some(C)),
-        (M, None),
-        (M, Some(C)),
-    ];
     (0..n)
         .map(|i| match (i / 8 % 2, i % 8) {
-            (1, 6) => (C, None),
-            (_, k) => block[k],
+            (1, 6) => (Ink::Colour, None),
+            (_, k) => MIXED[k],
         })
         .collect()
-}
-
-/// Sheets per minute leaving the tray over the second half of the job.
-fn steady_ppm(plans: &[SheetPlan]) -> f64 {
-    let mut done: Vec<u64> = plans.iter().map(|p| p.done_ns).collect();
-    done.sort_unstable();
-    let half = &done[done.len() / 2..];
-    (half.len() - 1) as f64 / ((half[half.len() - 1] - half[0]) as f64 * 1e-9) * 60.0
 }
 
 #[test]

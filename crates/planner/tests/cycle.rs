@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{Job, requests};
+use common::{Job, MIXED, requests, steady_ppm};
 use planner::reserve::{Hold, Reservations, Resource};
 use planner::verify::verify;
 use planner::{
@@ -17,14 +17,6 @@ use topology::{Ink, PaperPath};
 fn parc() -> PaperPath {
     let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
     PaperPath::build(&spec).expect("valid fixture")
-}
-
-/// Sheets per minute leaving the tray over the second half of the job.
-fn steady_ppm(plans: &[SheetPlan]) -> f64 {
-    let mut done: Vec<u64> = plans.iter().map(|p| p.done_ns).collect();
-    done.sort_unstable();
-    let half = &done[done.len() / 2..];
-    (half.len() - 1) as f64 / ((half[half.len() - 1] - half[0]) as f64 * 1e-9) * 60.0
 }
 
 /// Plans one job of `sheets` released 10 per second; returns the plans,
@@ -137,18 +129,7 @@ fn a_duplex_job_is_turned_over_at_the_engines() {
 
 /// The mixed job's pattern: mono and colour, simplex and duplex.
 fn mixed(n: usize) -> Vec<(Ink, Option<Ink>)> {
-    use Ink::{Colour as C, Mono as M};
-    let pattern = [
-        (M, None),
-        (C, None),
-        (M, Some(M)),
-        (C, Some(M)),
-        (M, None),
-        (C, Some(C)),
-        (M, None),
-        (M, Some(C)),
-    ];
-    pattern.iter().copied().cycle().take(n).collect()
+    MIXED.iter().copied().cycle().take(n).collect()
 }
 
 /// With the search off, the mixed job keeps the greedy placement's cycle

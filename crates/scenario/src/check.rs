@@ -2,7 +2,7 @@
 //! every kind of sheet has a route through the printer.
 
 use crate::spec::{Job, Release, Scenario};
-use topology::{Ink, Mark, ModuleKind, PaperPath, RouteRequest, Side};
+use topology::{Ink, Mark, ModuleKind, PaperPath, RouteRequest};
 
 /// `(field path, message)` for every problem found.
 pub fn check(scenario: &Scenario, path: &PaperPath) -> Vec<(String, String)> {
@@ -210,14 +210,7 @@ fn check_job(
         return;
     }
     for (front, back) in job.sheets.kinds() {
-        let mut marks = vec![Mark {
-            side: Side::Front,
-            ink: front,
-        }];
-        marks.extend(back.map(|ink| Mark {
-            side: Side::Back,
-            ink,
-        }));
+        let marks = Mark::sheet(front, back);
         let request = RouteRequest {
             feeder: feeder.ok().flatten(),
             output: output.ok().flatten(),

@@ -22,6 +22,22 @@ pub struct Mark {
     pub ink: Ink,
 }
 
+impl Mark {
+    /// The images of a sheet: its front in `front`, then its back in
+    /// `back` if it is duplex.
+    pub fn sheet(front: Ink, back: Option<Ink>) -> Vec<Mark> {
+        let front = Mark {
+            side: Side::Front,
+            ink: front,
+        };
+        let back = back.map(|ink| Mark {
+            side: Side::Back,
+            ink,
+        });
+        std::iter::once(front).chain(back).collect()
+    }
+}
+
 /// What a route must do.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct RouteRequest {

@@ -248,14 +248,7 @@ pub fn requests(jobs: &[Job], length_m: f64) -> Vec<SheetRequest> {
     let mut out = Vec::new();
     for (j, job) in jobs.iter().enumerate() {
         for (page, &(front, back)) in job.sheets.iter().enumerate() {
-            let mut marks = vec![Mark {
-                side: Side::Front,
-                ink: front,
-            }];
-            marks.extend(back.map(|ink| Mark {
-                side: Side::Back,
-                ink,
-            }));
+            let marks = Mark::sheet(front, back);
             out.push(SheetRequest {
                 id: SheetId { job: j, page },
                 marks,
@@ -356,4 +349,25 @@ pub fn plan_job(
         .map(|p| p.expect("every sheet planned"))
         .collect();
     (reqs, plans)
+}
+
+/// The mixed job's block of 8 (`scenarios/mixed-long.ron`): mono and
+/// colour, simplex and duplex.
+pub const MIXED: [(Ink, Option<Ink>); 8] = [
+    (Ink::Mono, None),
+    (Ink::Colour, None),
+    (Ink::Mono, Some(Ink::Mono)),
+    (Ink::Colour, Some(Ink::Mono)),
+    (Ink::Mono, None),
+    (Ink::Colour, Some(Ink::Colour)),
+    (Ink::Mono, None),
+    (Ink::Mono, Some(Ink::Colour)),
+];
+
+/// Sheets per minute leaving the tray over the second half of the plans.
+pub fn steady_ppm(plans: &[SheetPlan]) -> f64 {
+    let mut done: Vec<u64> = plans.iter().map(|p| p.done_ns).collect();
+    done.sort_unstable();
+    let half = &done[done.len() / 2..];
+    (half.len() - 1) as f64 / ((half[half.len() - 1] - half[0]) as f64 * 1e-9) * 60.0
 }
