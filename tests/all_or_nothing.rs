@@ -5,8 +5,11 @@
 //! The IPC tests need the PDDL (`$PAPERPATH_IPC_DIR`, else
 //! `../shared/ipc2008-parcprinter-temporal`); without it they say so and pass.
 
+#[path = "support/fig5.rs"]
+mod fig5;
 #[path = "support/ipc.rs"]
 mod support;
+use fig5::FIG5;
 use support::ipc_dir;
 
 use std::path::{Path, PathBuf};
@@ -123,32 +126,23 @@ fn plan_writes_no_pddl_plan_when_its_chart_cannot_be_written() {
     assert_eq!(run.status.code(), Some(1), "{err}");
     assert!(err.contains("no-such-dir/plan.svg"), "{err}");
     assert_eq!(listing(&dir), ["imported"], "files were left behind");
-    // The other way round: the chart is not written either.
-    let run = paperpath(
-        &dir,
-        &[
+    let plan = |pddl: &str| {
+        let args = [
             "plan",
             s(&scenario),
             "--svg",
             "plan.svg",
             "--pddl-plan",
-            "no-such-dir/ok.plan",
-        ],
-    );
+            pddl,
+        ];
+        paperpath(&dir, &args)
+    };
+    // The other way round: the chart is not written either.
+    let run = plan("no-such-dir/ok.plan");
     assert_eq!(run.status.code(), Some(1));
     assert_eq!(listing(&dir), ["imported"], "files were left behind");
     // Both writable: both written.
-    let run = paperpath(
-        &dir,
-        &[
-            "plan",
-            s(&scenario),
-            "--svg",
-            "plan.svg",
-            "--pddl-plan",
-            "ok.plan",
-        ],
-    );
+    let run = plan("ok.plan");
     assert!(
         run.status.success(),
         "{}",
@@ -161,16 +155,8 @@ fn plan_writes_no_pddl_plan_when_its_chart_cannot_be_written() {
 #[test]
 fn transfer_writes_no_csv_when_its_svg_cannot_be_written() {
     let dir = scratch("transfer");
-    let fig5 = [
-        "--from",
-        "0,0,0.25",
-        "--to",
-        "0.18,0.10,1.0",
-        "--amax",
-        "10",
-    ];
     let mut args = vec!["transfer"];
-    args.extend(fig5);
+    args.extend(FIG5);
     args.extend(["--csv", "t.csv", "--svg", "no-such-dir/t.svg"]);
     let run = paperpath(&dir, &args);
     let err = flat(&run.stderr);

@@ -19,14 +19,9 @@ fn json(args: &[&str]) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
 }
 
-const FIG5: [&str; 6] = [
-    "--from",
-    "0,0,0.25",
-    "--to",
-    "0.18,0.10,1.0",
-    "--amax",
-    "10",
-];
+#[path = "support/fig5.rs"]
+mod fig5;
+use fig5::FIG5;
 
 #[test]
 fn fig9_caif_at_10khz_has_no_sign_change() {

@@ -2,6 +2,9 @@
 //! on stderr), except a closed pipe (`paperpath … | head`), which ends the
 //! output quietly.
 
+#[path = "support/fig5.rs"]
+mod fig5;
+use fig5::FIG5;
 use std::process::{Command, Output, Stdio};
 
 fn paperpath(args: &[&str]) -> Command {
@@ -58,16 +61,8 @@ fn feasibility_and_transfer_to_a_full_device_fail() {
     )
     .unwrap();
     assert_write_failure(&["feasibility", "-i", pairs.to_str().unwrap()]);
-    let fig5 = [
-        "--from",
-        "0,0,0.25",
-        "--to",
-        "0.18,0.10,1.0",
-        "--amax",
-        "10",
-    ];
     let mut args = vec!["transfer"];
-    args.extend(fig5);
+    args.extend(FIG5);
     assert_write_failure(&args);
     args.push("--json");
     assert_write_failure(&args);
