@@ -7,9 +7,9 @@
 
 mod common;
 
-use common::{Job, MIXED, requests, steady_ppm};
+use common::{Job, MIXED, plan_every, requests, steady_ppm};
 use planner::verify::verify;
-use planner::{BuiltinPlanner, PlannerConfig, SheetPlan, plan_stream, throughput_bound};
+use planner::{BuiltinPlanner, PlannerConfig, SheetPlan, throughput_bound};
 use topology::{Ink, PaperPath};
 
 /// The mixed job's pattern with its seventh sheet colour in every other
@@ -35,10 +35,7 @@ fn a_job_whose_inks_change_every_other_block_runs_on_an_8_sheet_cycle() {
     let reqs = requests(&[job], 0.2794);
     let cfg = PlannerConfig::default();
     let mut planner = BuiltinPlanner::new(&path, cfg.clone());
-    let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
-        .into_iter()
-        .map(|p| p.expect("every sheet planned"))
-        .collect();
+    let plans: Vec<SheetPlan> = plan_every(&mut planner, &reqs);
     let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
     assert!(findings.is_empty(), "{findings:?}");
     let cycles = planner.cycles();

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{Job, MIXED, requests, steady_ppm};
+use common::{Job, MIXED, plan_every, requests, steady_ppm};
 use planner::reserve::{Hold, Reservations, Resource};
 use planner::verify::verify;
 use planner::{
@@ -41,10 +41,7 @@ fn plan_job_with(
     };
     let reqs = requests(&[job], 0.2794);
     let mut planner = BuiltinPlanner::new(&path, cfg.clone());
-    let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
-        .into_iter()
-        .map(|p| p.expect("every sheet planned"))
-        .collect();
+    let plans: Vec<SheetPlan> = plan_every(&mut planner, &reqs);
     let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
     let bound = throughput_bound(&path, &reqs, cfg.min_gap_m, &cfg.avoid).sheets_per_min;
     (plans.clone(), findings, steady_ppm(&plans), bound)
@@ -321,10 +318,7 @@ fn a_replan_puts_the_rest_of_a_job_back_on_a_cycle() {
     let last_done = |cycles: bool| {
         let cfg = PlannerConfig::default();
         let mut planner = BuiltinPlanner::new(&path, cfg.clone());
-        let before: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
-            .into_iter()
-            .map(|p| p.expect("every sheet planned"))
-            .collect();
+        let before: Vec<SheetPlan> = plan_every(&mut planner, &reqs);
         assert_eq!(planner.cycles().len(), 1);
         let now = before[24].feed_ns - 1;
         planner.set_cycles(cycles);
@@ -368,10 +362,7 @@ fn a_replan_loses_an_unfed_page_whose_later_page_is_fed_and_frees_the_output() {
     };
     let reqs = requests(&[job], 0.2794);
     let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
-    let before: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
-        .into_iter()
-        .map(|p| p.expect("every sheet planned"))
-        .collect();
+    let before: Vec<SheetPlan> = plan_every(&mut planner, &reqs);
     // The first page fed after a later one.
     let (early, late) = before
         .iter()

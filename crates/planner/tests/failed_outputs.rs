@@ -4,9 +4,9 @@
 
 mod common;
 
-use common::{Job, requests};
+use common::{Job, plan_every, requests};
 use planner::verify::verify;
-use planner::{BuiltinPlanner, PlannerConfig, SheetPlan, plan_stream};
+use planner::{BuiltinPlanner, PlannerConfig, SheetPlan};
 use topology::{Ink, PaperPath};
 
 #[test]
@@ -28,10 +28,7 @@ fn two_jobs_share_the_one_working_output_in_turn() {
         ..PlannerConfig::default()
     };
     let mut planner = BuiltinPlanner::new(&path, cfg.clone());
-    let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
-        .into_iter()
-        .map(|p| p.expect("every sheet planned"))
-        .collect();
+    let plans: Vec<SheetPlan> = plan_every(&mut planner, &reqs);
     assert_eq!(plans.len(), 20);
     let findings = verify(&path, &reqs, &plans, cfg.min_gap_m, cfg.forward_only);
     assert!(findings.is_empty(), "{findings:?}");

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{Job, requests};
+use common::{Job, plan_every, requests};
 use planner::verify::verify;
 use planner::{BuiltinPlanner, Planner, PlannerConfig, SheetPlan, SheetRequest};
 use topology::{Ink, PaperPath};
@@ -98,10 +98,7 @@ fn a_replan_frees_the_output_of_a_job_whose_sheets_are_all_kept() {
     let reqs = requests(&jobs, 0.2794);
     let cfg = PlannerConfig::default();
     let mut planner = BuiltinPlanner::new(&path, cfg.clone());
-    let before: Vec<SheetPlan> = planner::plan_stream(&mut planner, &reqs)
-        .into_iter()
-        .map(|p| p.expect("every sheet planned"))
-        .collect();
+    let before: Vec<SheetPlan> = plan_every(&mut planner, &reqs);
     assert!(
         planner.cycles().iter().any(|c| c.0 == 1),
         "the duplex job is on a cycle"

@@ -3,9 +3,9 @@
 
 mod common;
 
-use common::{Job, requests};
+use common::{Job, plan_every, requests};
 use planner::verify::stays;
-use planner::{BuiltinPlanner, PlannerConfig, SheetPlan, plan_stream};
+use planner::{BuiltinPlanner, PlannerConfig, SheetPlan};
 use topology::{Ink, PaperPath};
 
 #[test]
@@ -21,10 +21,7 @@ fn stays_start_at_the_waypoints_and_last_a_sheet_length_more() {
     let sheet_m = 0.2794;
     let reqs = requests(&[job], sheet_m);
     let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
-    let plans: Vec<SheetPlan> = plan_stream(&mut planner, &reqs)
-        .into_iter()
-        .map(|p| p.expect("every sheet planned"))
-        .collect();
+    let plans: Vec<SheetPlan> = plan_every(&mut planner, &reqs);
     let all = stays(&path, &reqs, &plans, false);
     assert_eq!(
         all.len(),

@@ -371,3 +371,15 @@ pub fn steady_ppm(plans: &[SheetPlan]) -> f64 {
     let half = &done[done.len() / 2..];
     (half.len() - 1) as f64 / ((half[half.len() - 1] - half[0]) as f64 * 1e-9) * 60.0
 }
+
+/// Every sheet of `reqs` planned by `planner` in release order (each must
+/// be planned).
+pub fn plan_every(
+    planner: &mut planner::BuiltinPlanner<'_>,
+    reqs: &[SheetRequest],
+) -> Vec<SheetPlan> {
+    planner::plan_stream(planner, reqs)
+        .into_iter()
+        .map(|p| p.expect("every sheet planned"))
+        .collect()
+}
