@@ -27,12 +27,15 @@ struct Candidate {
     engines: Vec<ModuleIx>,
     output: ModuleIx,
     shape: Shape,
-    holds: Vec<Hold>,
+    /// The shape's holds (scarce resources first), compiled against the
+    /// planner's resource index: the `Hold`s themselves are not kept.
     compiled: Vec<CompiledHold>,
-    /// Holds within one segment (between waits), by segment.
-    segments: Vec<Vec<CompiledHold>>,
-    /// Holds spanning waits: (hold, segment of its start, segment of its end).
-    bridging: Vec<(CompiledHold, usize, usize)>,
+    /// Holds within one segment (between waits), by segment: ranges of
+    /// `compiled`, which [`split_segments`] orders segment by segment.
+    segments: Vec<std::ops::Range<usize>>,
+    /// Holds spanning waits: (index in `compiled`, segment of its start,
+    /// segment of its end); they follow the segments' holds.
+    bridging: Vec<(usize, usize, usize)>,
     /// Segment of each hold's start and end, parallel to `holds`.
     hold_segs: Vec<(usize, usize)>,
     tray_ns: u64,
@@ -42,6 +45,20 @@ struct Candidate {
     waste: u32,
     /// Whether the sheet rests after its last image ([`crate::shape::Rest::Tail`]).
     tail: bool,
+}
+
+impl Candidate {
+    /// The holds of segment `k` (between waits).
+    fn segment(&self, k: usize) -> &[CompiledHold] {
+        &self.compiled[self.segments[k].clone()]
+    }
+
+    /// The holds spanning waits, with the segments of their start and end.
+    fn bridging(&self) -> impl Iterator<Item = (&CompiledHold, usize, usize)> {
+        self.bridging
+            .iter()
+            .map(|&(i, a, b)| (&self.compiled[i], a, b))
+    }
 }
 
 /// A sheet kind's candidates: (sides and colour of its images, feeder,
@@ -58,9 +75,40 @@ pub struct BuiltinPlanner<'p> {
     job_output: HashMap<usize, ModuleIx>,
     planned: HashMap<usize, usize>,
     cache: HashMap<Key, Vec<Arc<Candidate>>>,
-    committed: Vec<(SheetRequest, SheetPlan, Vec<Hold>)>,
+    /// The candidates of a request's kind over all its feeders, quickest
+    /// first, as [`BuiltinPlanner::candidates_with`] returns them (keyed by
+    /// the request's own feeder, `None` for any, and whether cycles' are in).
+    merged: HashMap<Key, Vec<Arc<Candidate>>>,
+    committed: Vec<Committed>,
+    /// The last end of a committed hold, ns (past the tray: nip gaps, trail).
+    horizon: Option<u64>,
     avoid: Vec<ModuleIx>,
     cycles: HashMap<usize, cycle::Cycle>,
+}
+
+/// A committed sheet: its request and plan, and the candidate and segment
+/// shifts it was placed at, from which a re-plan commits its holds again
+/// (a copy of a sheet's few hundred holds, each with the lanes it
+/// excludes, cost some 5 kB a sheet).
+struct Committed {
+    request: SheetRequest,
+    plan: SheetPlan,
+    candidate: Arc<Candidate>,
+    shifts: Vec<u64>,
+}
+
+impl Committed {
+    /// Commits the sheet's holds again into `res` (sharing the resource
+    /// index its candidate was compiled against); the last end of its holds.
+    fn commit_into(&self, res: &mut Reservations) -> Option<u64> {
+        let c = &self.candidate;
+        let mut last = None;
+        for (h, &(a, b)) in c.compiled.iter().zip(&c.hold_segs) {
+            res.commit_split(h, self.shifts[a], self.shifts[b]);
+            last = last.max(Some(Reservations::span(h).1 + self.shifts[b]));
+        }
+        last
+    }
 }
 
 /// A way to schedule one sheet: candidate, segment shifts and the search
@@ -83,7 +131,9 @@ impl<'p> BuiltinPlanner<'p> {
             job_output: HashMap::new(),
             planned: HashMap::new(),
             cache: HashMap::new(),
+            merged: HashMap::new(),
             committed: Vec::new(),
+            horizon: None,
             avoid: config.avoid.clone(),
             cycles: HashMap::new(),
             config,
@@ -113,7 +163,7 @@ impl<'p> BuiltinPlanner<'p> {
 
     /// Plans committed so far, in planning order.
     pub fn plans(&self) -> impl Iterator<Item = &SheetPlan> {
-        self.committed.iter().map(|(_, p, _)| p)
+        self.committed.iter().map(|c| &c.plan)
     }
 
     /// Whether the sheet's output is free for its job now (else it must
@@ -283,21 +333,18 @@ impl<'p> BuiltinPlanner<'p> {
     fn commit(
         &mut self,
         r: &SheetRequest,
-        c: &Candidate,
-        shifts: &[u64],
+        c: &Arc<Candidate>,
+        shifts: Vec<u64>,
         evaluations: usize,
         fallback: bool,
     ) -> SheetPlan {
         let t0 = shifts[0];
-        let mut absolute = Vec::with_capacity(c.holds.len());
-        for ((h, ch), &(a, b)) in c.holds.iter().zip(&c.compiled).zip(&c.hold_segs) {
+        for (ch, &(a, b)) in c.compiled.iter().zip(&c.hold_segs) {
             self.reservations.commit_split(ch, shifts[a], shifts[b]);
-            absolute.push(Hold {
-                start: h.start + shifts[a],
-                end: h.end + shifts[b],
-                ..h.clone()
-            });
         }
+        let last_end = c.compiled.iter().zip(&c.hold_segs);
+        let last_end = last_end.map(|(h, &(_, b))| Reservations::span(h).1 + shifts[b]);
+        self.horizon = self.horizon.max(last_end.max());
         let done = shifts.last().copied().unwrap_or(t0) + c.tray_ns;
         self.last_arrival.insert(c.output, done);
         self.lock.insert(c.output, r.id.job);
@@ -333,7 +380,12 @@ impl<'p> BuiltinPlanner<'p> {
             fallback,
             evaluations,
         };
-        self.committed.push((r.clone(), plan.clone(), absolute));
+        self.committed.push(Committed {
+            request: r.clone(),
+            plan: plan.clone(),
+            candidate: Arc::clone(c),
+            shifts,
+        });
         plan
     }
 
@@ -372,7 +424,7 @@ impl<'p> BuiltinPlanner<'p> {
         let mut cands: Vec<(u64, u64, Arc<Candidate>)> = cands
             .into_iter()
             .map(|(t_min, c)| {
-                let last = &c.segments[c.segments.len() - 1];
+                let last = c.segment(c.segments.len() - 1);
                 let quick = if empty {
                     t_min
                 } else {

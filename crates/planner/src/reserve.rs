@@ -106,9 +106,22 @@ impl Intervals {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct CompiledHold {
     id: u32,
-    conflicts: Vec<u32>,
+    /// The resources it must not overlap; empty for its own alone (most
+    /// holds: no allocation for them, in candidates that hold millions).
+    others: Box<[u32]>,
     start: u64,
     end: u64,
+}
+
+impl CompiledHold {
+    /// The resources whose committed intervals this hold must avoid.
+    fn conflicts(&self) -> &[u32] {
+        if self.others.is_empty() {
+            std::slice::from_ref(&self.id)
+        } else {
+            &self.others
+        }
+    }
 }
 
 /// Committed intervals, by resource.
@@ -137,7 +150,11 @@ impl Reservations {
             .iter()
             .map(|h| CompiledHold {
                 id: self.id(&h.resource),
-                conflicts: h.conflicts().iter().map(|r| self.id(r)).collect(),
+                others: if h.excludes.is_empty() {
+                    Box::default()
+                } else {
+                    h.excludes.iter().map(|r| self.id(r)).collect()
+                },
                 start: h.start,
                 end: h.end,
             })
@@ -165,7 +182,7 @@ impl Reservations {
         end_shift: u64,
     ) -> Option<u64> {
         let (s, e) = (h.start + start_shift, h.end + end_shift);
-        h.conflicts
+        h.conflicts()
             .iter()
             .filter_map(|&k| self.lists[k as usize].conflict(s, e))
             .max()
@@ -177,7 +194,7 @@ impl Reservations {
         let mut t0 = t_hi;
         'retry: loop {
             for h in holds {
-                for &key in &h.conflicts {
+                for &key in h.conflicts() {
                     if let Some(cs) = self.lists[key as usize].first_start(t0 + h.start, t0 + h.end)
                     {
                         // The shift that ends the hold where the interval starts.
@@ -227,7 +244,7 @@ impl Reservations {
         let p = period.max(1) as i128;
         holds.iter().zip(shifts).any(|(h, &(a, b))| {
             let (sa, ea) = ((h.start + a) as i128, (h.end + b) as i128);
-            h.conflicts
+            h.conflicts()
                 .iter()
                 .flat_map(|&k| run(k))
                 .any(|&(_, sb, eb)| {
@@ -256,7 +273,7 @@ impl Reservations {
         let mut t0 = t_min;
         'retry: loop {
             for h in holds {
-                for &key in &h.conflicts {
+                for &key in h.conflicts() {
                     if let Some(end) = self.lists[key as usize].conflict(t0 + h.start, t0 + h.end) {
                         t0 = end - h.start;
                         let name = self
@@ -289,7 +306,7 @@ impl Reservations {
                 return None;
             }
             for h in holds {
-                for &key in &h.conflicts {
+                for &key in h.conflicts() {
                     if let Some(end) = self.lists[key as usize].conflict(t0 + h.start, t0 + h.end) {
                         t0 = end - h.start;
                         continue 'retry;

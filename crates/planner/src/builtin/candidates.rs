@@ -5,7 +5,7 @@
 
 use super::{BuiltinPlanner, Candidate, Key, split_segments};
 use crate::request::SheetRequest;
-use crate::reserve::Resource;
+use crate::reserve::{Hold, Resource};
 use crate::shape::{Rest, Shape};
 use std::sync::Arc;
 use topology::{Ink, Mark, ModuleIx, ModuleKind, Route, RouteRequest};
@@ -29,6 +29,16 @@ impl BuiltinPlanner<'_> {
             .iter()
             .map(|m| (m.side == topology::Side::Back, m.ink == Ink::Colour))
             .collect();
+        let merged: Key = (
+            key_marks.clone(),
+            r.feeder,
+            output,
+            r.length_m.to_bits(),
+            cycles,
+        );
+        if let Some(out) = self.merged.get(&merged) {
+            return out.clone();
+        }
         let mut out = Vec::new();
         for feeder in self.feeders(r) {
             let mut mine = Vec::new();
@@ -51,10 +61,8 @@ impl BuiltinPlanner<'_> {
                     let built = self.build_candidates(&r.marks, feeder, output, r.length_m, extras);
                     let compiled = built
                         .into_iter()
-                        .map(|c| {
-                            let mut c =
-                                Arc::try_unwrap(c).unwrap_or_else(|shared| (*shared).clone());
-                            c.compiled = self.reservations.compile(&c.holds);
+                        .map(|(mut c, holds)| {
+                            c.compiled = self.reservations.compile(&holds);
                             split_segments(&mut c);
                             Arc::new(c)
                         })
@@ -82,6 +90,7 @@ impl BuiltinPlanner<'_> {
         // were all the first feeder's while each feeder's were sorted on
         // their own (the mixed job: 162.8 ppm then, 166.9 now).
         out.sort_by_key(|c| c.tray_ns);
+        self.merged.insert(merged, out.clone());
         out
     }
 
@@ -95,20 +104,20 @@ impl BuiltinPlanner<'_> {
         output: ModuleIx,
         sheet_m: f64,
         extras: bool,
-    ) -> Vec<Arc<Candidate>> {
+    ) -> Vec<(Candidate, Vec<Hold>)> {
         let mut out = self.build_ordered(marks, feeder, output, sheet_m, extras);
         if marks.len() == 2 && marks[0].side != marks[1].side {
             let reversed = [marks[1], marks[0]];
             for c in self.build_ordered(&reversed, feeder, output, sheet_m, extras) {
                 // The same lanes in the other order of images is the same plan.
-                if !out
-                    .iter()
-                    .any(|o| o.route.lanes == c.route.lanes && o.shape.buffers == c.shape.buffers)
-                {
+                let same = |o: &(Candidate, Vec<Hold>)| {
+                    o.0.route.lanes == c.0.route.lanes && o.0.shape.buffers == c.0.shape.buffers
+                };
+                if !out.iter().any(same) {
                     out.push(c);
                 }
             }
-            out.sort_by_key(|c| c.tray_ns);
+            out.sort_by_key(|c| c.0.tray_ns);
         }
         out
     }
@@ -120,7 +129,7 @@ impl BuiltinPlanner<'_> {
         output: ModuleIx,
         sheet_m: f64,
         extras: bool,
-    ) -> Vec<Arc<Candidate>> {
+    ) -> Vec<(Candidate, Vec<Hold>)> {
         let engines = self
             .path
             .modules_where(|k| matches!(k, ModuleKind::MarkingEngine { .. }));
@@ -194,13 +203,12 @@ impl BuiltinPlanner<'_> {
                     });
                     let tray_ns = *shape.port_ns.last().unwrap_or(&0);
                     let waste = self.waste(marks, &combo);
-                    out.push(Arc::new(Candidate {
+                    let candidate = Candidate {
                         route: route.clone(),
                         marks: marks.to_vec(),
                         engines: combo.clone(),
                         output,
                         shape,
-                        holds,
                         compiled: Vec::new(),
                         segments: Vec::new(),
                         bridging: Vec::new(),
@@ -208,11 +216,12 @@ impl BuiltinPlanner<'_> {
                         tray_ns,
                         waste,
                         tail: rest == Some(Rest::Tail),
-                    }));
+                    };
+                    out.push((candidate, holds));
                 }
             }
         }
-        out.sort_by_key(|c| c.tray_ns);
+        out.sort_by_key(|c| c.0.tray_ns);
         out
     }
 

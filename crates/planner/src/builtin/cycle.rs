@@ -475,25 +475,6 @@ impl BuiltinPlanner<'_> {
 }
 
 impl BuiltinPlanner<'_> {
-    /// Another planner's cycle with its candidates' holds compiled against
-    /// this planner's reservations (resource indices differ between tables).
-    pub(super) fn adopt(&mut self, cycle: &Cycle) -> Cycle {
-        let slots = cycle
-            .slots
-            .iter()
-            .map(|(c, rel)| {
-                let mut c = (**c).clone();
-                c.compiled = self.reservations.compile(&c.holds);
-                super::fit::split_segments(&mut c);
-                (Arc::new(c), rel.clone())
-            })
-            .collect();
-        Cycle {
-            slots,
-            ..cycle.clone()
-        }
-    }
-
     /// After a re-plan: when every sheet to plan again is of one job (in
     /// page order from its first), looks ahead at them as at a job that has
     /// the printer to itself (see [`BuiltinPlanner::anticipate`]), with the

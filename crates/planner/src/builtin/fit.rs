@@ -38,7 +38,7 @@ impl BuiltinPlanner<'_> {
         let n = c.segments.len();
         if n == 1 {
             return res
-                .earliest_until(&c.segments[0], t_min, t_max)
+                .earliest_until(c.segment(0), t_min, t_max)
                 .map(|t| vec![t]);
         }
         Self::fit_backward(res, c, release, t_min, t_max)
@@ -60,15 +60,15 @@ impl BuiltinPlanner<'_> {
         let mut base = t_min.max(release);
         for _ in 0..8 {
             let mut shifts = vec![0u64; n];
-            shifts[n - 1] = res.earliest_until(&c.segments[n - 1], base, t_max)?;
+            shifts[n - 1] = res.earliest_until(c.segment(n - 1), base, t_max)?;
             let mut ok = true;
             for k in (0..n - 1).rev() {
-                match res.latest(&c.segments[k], release, shifts[k + 1]) {
+                match res.latest(c.segment(k), release, shifts[k + 1]) {
                     Some(t) => shifts[k] = t,
                     None => {
                         // Segment k fits no earlier than its earliest fit:
                         // the segments after it cannot start before that.
-                        let early = res.earliest(&c.segments[k], release);
+                        let early = res.earliest(c.segment(k), release);
                         base = (shifts[n - 1] + 1).max(early);
                         ok = false;
                         break;
@@ -78,8 +78,8 @@ impl BuiltinPlanner<'_> {
             if !ok {
                 continue;
             }
-            let clash = c.bridging.iter().find_map(|(h, a, b)| {
-                res.conflict_split(h, shifts[*a], shifts[*b])
+            let clash = c.bridging().find_map(|(h, a, b)| {
+                res.conflict_split(h, shifts[a], shifts[b])
                     .map(|end| (Reservations::span(h).0, end))
             });
             match clash {
@@ -104,18 +104,18 @@ impl BuiltinPlanner<'_> {
         let mut start = release;
         'restart: loop {
             // Every later shift is at least the first.
-            let mut shifts = vec![res.earliest_until(&c.segments[0], start, t_max)?];
+            let mut shifts = vec![res.earliest_until(c.segment(0), start, t_max)?];
             for k in 1..n {
                 let base = if k == n - 1 {
                     shifts[k - 1].max(t_min)
                 } else {
                     shifts[k - 1]
                 };
-                shifts.push(res.earliest_until(&c.segments[k], base, t_max)?);
-                for (h, a, b) in c.bridging.iter().filter(|x| x.2 == k) {
-                    if let Some(end) = res.conflict_split(h, shifts[*a], shifts[*b]) {
+                shifts.push(res.earliest_until(c.segment(k), base, t_max)?);
+                for (h, a, _) in c.bridging().filter(|x| x.2 == k) {
+                    if let Some(end) = res.conflict_split(h, shifts[a], shifts[k]) {
                         let (s, _) = Reservations::span(h);
-                        start = shifts[0] + end.saturating_sub(s + shifts[*a]).max(1);
+                        start = shifts[0] + end.saturating_sub(s + shifts[a]).max(1);
                         continue 'restart;
                     }
                 }
@@ -139,17 +139,37 @@ pub(super) fn split_segments(c: &mut Candidate) {
         .collect();
     let seg_start = |t: u64| waits.iter().filter(|&&w| w < t).count();
     let seg_end = |t: u64| waits.iter().filter(|&&w| w < t).count();
-    c.segments = vec![Vec::new(); waits.len() + 1];
-    c.bridging.clear();
-    c.hold_segs.clear();
-    for h in &c.compiled {
-        let (s, e) = Reservations::span(h);
-        let (a, b) = (seg_start(s), seg_end(e).max(seg_start(s)));
-        c.hold_segs.push((a, b));
-        if a == b {
-            c.segments[a].push(h.clone());
-        } else {
-            c.bridging.push((h.clone(), a, b));
-        }
-    }
+    let segs: Vec<(usize, usize)> = c
+        .compiled
+        .iter()
+        .map(|h| {
+            let (s, e) = Reservations::span(h);
+            (seg_start(s), seg_end(e).max(seg_start(s)))
+        })
+        .collect();
+    // Segment by segment, then the holds spanning waits, each in its order
+    // (a stable sort: the scarcest holds stay first within a segment).
+    let bridging = waits.len() + 1;
+    let key = |&(a, b): &(usize, usize)| if a == b { a } else { bridging };
+    let mut order: Vec<usize> = (0..segs.len()).collect();
+    order.sort_by_key(|&i| key(&segs[i]));
+    permute(&mut c.compiled, &order);
+    c.hold_segs = order.iter().map(|&i| segs[i]).collect();
+    c.segments = (0..=waits.len())
+        .map(|k| {
+            let lo = c.hold_segs.partition_point(|x| key(x) < k);
+            let hi = c.hold_segs.partition_point(|x| key(x) <= k);
+            lo..hi
+        })
+        .collect();
+    c.bridging = (0..c.hold_segs.len())
+        .filter(|&i| c.hold_segs[i].0 != c.hold_segs[i].1)
+        .map(|i| (i, c.hold_segs[i].0, c.hold_segs[i].1))
+        .collect();
+}
+
+/// `v` in the order `order` (a permutation of its indices).
+fn permute<T>(v: &mut Vec<T>, order: &[usize]) {
+    let mut taken: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
+    *v = order.iter().filter_map(|&i| taken[i].take()).collect();
 }

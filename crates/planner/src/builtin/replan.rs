@@ -20,7 +20,7 @@ impl Planner for BuiltinPlanner<'_> {
             cut,
             ..
         } = choice;
-        Ok(self.commit(r, &candidate, &shifts, evaluations, cut))
+        Ok(self.commit(r, &candidate, shifts, evaluations, cut))
     }
 
     fn replan(&mut self, now_ns: u64, failed: &[ModuleIx]) -> Replan {
@@ -28,21 +28,29 @@ impl Planner for BuiltinPlanner<'_> {
         let mut config = self.config.clone();
         config.avoid.extend_from_slice(failed);
         let mut fresh = BuiltinPlanner::new(self.path, config);
+        // The same resource index: the kept sheets' and cycles' compiled
+        // holds stay valid in the fresh table.
+        fresh.reservations = self.reservations.emptied();
         let mut report = Replan::default();
         let mut pending = Vec::new();
         // A sheet not yet fed keeps its plan when a later page of its job is
         // fed already: planned again, it could only reach the tray after
         // that page (page order would break).
         let mut last_fed: HashMap<usize, usize> = HashMap::new();
-        for (_, plan, _) in committed.iter().filter(|(_, p, _)| p.feed_ns <= now_ns) {
+        for plan in committed
+            .iter()
+            .map(|c| &c.plan)
+            .filter(|p| p.feed_ns <= now_ns)
+        {
             let page = last_fed.entry(plan.id.job).or_insert(plan.id.page);
             *page = (*page).max(plan.id.page);
         }
         let mut sheets: HashMap<usize, usize> = HashMap::new();
-        for (r, plan, holds) in committed {
+        for kept in committed {
+            let (r, plan) = (&kept.request, &kept.plan);
             let before_fed = last_fed.get(&r.id.job).is_some_and(|&p| r.id.page < p);
             if plan.feed_ns > now_ns && !before_fed {
-                pending.push(r);
+                pending.push(r.clone());
                 continue;
             }
             let enters = |&l: &usize| failed.contains(&self.path.lanes[l].module);
@@ -65,7 +73,8 @@ impl Planner for BuiltinPlanner<'_> {
                     .unserved
                     .push((plan.id, "in flight towards a failed module".into()));
             }
-            fresh.reservations.commit(&holds, 0);
+            let last = kept.commit_into(&mut fresh.reservations);
+            fresh.horizon = fresh.horizon.max(last);
             let last = fresh.last_arrival.entry(plan.output).or_insert(0);
             *last = (*last).max(plan.done_ns);
             fresh.job_output.insert(plan.id.job, plan.output);
@@ -74,7 +83,7 @@ impl Planner for BuiltinPlanner<'_> {
             if fresh.planned[&plan.id.job] < r.job_sheets {
                 fresh.lock.insert(plan.output, plan.id.job);
             }
-            fresh.committed.push((r, plan, holds));
+            fresh.committed.push(kept);
         }
         // A job whose sheets are all kept (or lost) holds no output.
         let done = |j: &usize| fresh.planned.get(j) >= sheets.get(j);
@@ -96,8 +105,7 @@ impl Planner for BuiltinPlanner<'_> {
                         .any(|&l| failed.contains(&self.path.lanes[l].module))
                 });
                 if !enters {
-                    let adopted = fresh.adopt(cycle);
-                    fresh.cycles.insert(job, adopted);
+                    fresh.cycles.insert(job, cycle.clone());
                 }
             }
         }

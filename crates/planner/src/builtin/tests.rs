@@ -163,3 +163,50 @@ fn mono_duplex(path: &PaperPath) -> SheetRequest {
         job_sheets: 1,
     }
 }
+
+/// A candidate's holds as `split_segments` lays them out: each segment's a
+/// contiguous range of the compiled holds, in segment order, then those
+/// spanning a wait; every hold in exactly one place, and in the segment its
+/// own span says (the waits at the shape's rest ports).
+#[test]
+fn a_candidates_holds_lie_segment_by_segment_then_across_waits() {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let mark = |side, ink| Mark { side, ink };
+    let r = SheetRequest {
+        id: SheetId { job: 0, page: 0 },
+        marks: vec![mark(Side::Front, Ink::Colour), mark(Side::Back, Ink::Mono)],
+        feeder: None,
+        output: None,
+        release_ns: 0,
+        length_m: 0.2794,
+        job_sheets: 1,
+    };
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let output = planner.allowed_outputs(&r)[0];
+    let cands = planner.candidates(&r, output);
+    let resting = cands.iter().filter(|c| c.segments.len() > 1).count();
+    assert!(resting > 0, "some candidates rest (in an inverter, before rejoining)");
+    for c in &cands {
+        let waits: Vec<u64> = c.shape.buffers.iter().map(|&b| c.shape.port_ns[b]).collect();
+        let seg = |t: u64| waits.iter().filter(|&&w| w < t).count();
+        assert_eq!(c.segments.len(), waits.len() + 1);
+        assert_eq!(c.hold_segs.len(), c.compiled.len());
+        let mut next = 0;
+        for (k, range) in c.segments.iter().enumerate() {
+            assert_eq!(range.start, next, "segment {k} follows the one before");
+            next = range.end;
+            for h in c.segment(k) {
+                let (s, e) = crate::reserve::Reservations::span(h);
+                assert_eq!((seg(s), seg(e).max(seg(s))), (k, k));
+            }
+        }
+        let across: Vec<usize> = c.bridging.iter().map(|&(i, _, _)| i).collect();
+        assert_eq!(across, (next..c.compiled.len()).collect::<Vec<_>>());
+        for (h, a, b) in c.bridging() {
+            let (s, e) = crate::reserve::Reservations::span(h);
+            assert!(a < b);
+            assert_eq!((seg(s), seg(e)), (a, b));
+        }
+    }
+}

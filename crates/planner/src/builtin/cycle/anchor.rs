@@ -38,14 +38,7 @@ impl BuiltinPlanner<'_> {
             return;
         };
         let Some(mut base) = cycle.base else { return };
-        // The last end of a committed hold (past the tray: nip gaps, trail).
-        let horizon = self
-            .committed
-            .iter()
-            .flat_map(|(_, _, h)| h)
-            .map(|h| h.end)
-            .max();
-        let Some(horizon) = horizon else { return };
+        let Some(horizon) = self.horizon else { return };
         let period = cycle.period.max(1) as i64;
         // The earliest segment of a cycle, relative to slot 0's feed.
         let first = cycle

@@ -25,10 +25,8 @@ impl Layout {
             .iter()
             .flatten()
             .filter_map(|c| {
-                c.holds
-                    .iter()
-                    .max_by_key(|h| h.start)
-                    .map(|h| h.end - h.start)
+                let spans = c.compiled.iter().map(Reservations::span);
+                spans.max_by_key(|&(s, _)| s).map(|(s, e)| e - s)
             })
             .min()
             .unwrap_or(1);

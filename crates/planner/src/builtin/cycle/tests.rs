@@ -37,10 +37,11 @@ fn a_cycle_started_mid_job_keeps_every_later_sheet_on_its_grid() {
     let on_cycle: Vec<_> = planner
         .committed
         .iter()
-        .filter(|(r, _, _)| r.id.job == 0 && r.id.page >= cycle.start)
+        .filter(|c| c.request.id.job == 0 && c.request.id.page >= cycle.start)
         .collect();
     assert_eq!(on_cycle.len(), 48 - cycle.start);
-    for (r, plan, _) in on_cycle {
+    for c in on_cycle {
+        let (r, plan) = (&c.request, &c.plan);
         let grid = cycle.grid(r.id.page).expect("anchored grid");
         assert_eq!(plan.feed_ns, grid[0], "page {} fed off its grid", r.id.page);
     }
@@ -85,7 +86,17 @@ fn the_search_places_a_duplex_cycle_where_the_greedy_cannot() {
     // slots, each repeated every period, is apart on a shared resource.
     let mut holds = Vec::new();
     for (slot, (c, rel)) in cycle.slots.iter().enumerate() {
-        for (h, &(a, b)) in c.holds.iter().zip(&c.hold_segs) {
+        // The shape's holds, each in the segment of its start and of its
+        // end (after every wait before it).
+        let waits: Vec<u64> = c
+            .shape
+            .buffers
+            .iter()
+            .map(|&b| c.shape.port_ns[b])
+            .collect();
+        let seg = |t: u64| waits.iter().filter(|&&w| w < t).count();
+        for h in planner.holds(&c.shape) {
+            let (a, b) = (seg(h.start), seg(h.end).max(seg(h.start)));
             let (s, e) = (h.start as i64 + rel[a], h.end as i64 + rel[b]);
             holds.push((slot, h.clone(), s, e));
         }
