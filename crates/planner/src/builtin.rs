@@ -142,6 +142,9 @@ impl<'p> BuiltinPlanner<'p> {
 
     /// Builds the candidate routes of every kind of sheet in `requests`
     /// ahead of time (each kind once), so per-sheet planning only schedules.
+    /// Those for cycles only are built when a cycle asks, for its output
+    /// alone: built here for every output, they were two thirds of the
+    /// planner's memory (the default scenario: 251 MB then).
     pub fn prepare(&mut self, requests: &[SheetRequest]) {
         for r in requests {
             let outputs = match (r.output, self.job_output.get(&r.id.job)) {
@@ -150,7 +153,7 @@ impl<'p> BuiltinPlanner<'p> {
                 (None, None) => self.outputs(),
             };
             for o in outputs {
-                let _ = self.candidates_with(r, o, self.config.cycles);
+                let _ = self.candidates_with(r, o, false);
             }
         }
     }

@@ -186,9 +186,17 @@ fn a_candidates_holds_lie_segment_by_segment_then_across_waits() {
     let output = planner.allowed_outputs(&r)[0];
     let cands = planner.candidates(&r, output);
     let resting = cands.iter().filter(|c| c.segments.len() > 1).count();
-    assert!(resting > 0, "some candidates rest (in an inverter, before rejoining)");
+    assert!(
+        resting > 0,
+        "some candidates rest (in an inverter, before rejoining)"
+    );
     for c in &cands {
-        let waits: Vec<u64> = c.shape.buffers.iter().map(|&b| c.shape.port_ns[b]).collect();
+        let waits: Vec<u64> = c
+            .shape
+            .buffers
+            .iter()
+            .map(|&b| c.shape.port_ns[b])
+            .collect();
         let seg = |t: u64| waits.iter().filter(|&&w| w < t).count();
         assert_eq!(c.segments.len(), waits.len() + 1);
         assert_eq!(c.hold_segs.len(), c.compiled.len());
