@@ -146,6 +146,7 @@ pub fn utilization(
     s: &LoadedScenario,
     requests: &[planner::SheetRequest],
     plans: &[planner::SheetPlan],
+    stays: &[planner::verify::Stay],
 ) -> Vec<(String, f64)> {
     let path = &s.fixture.paper_path;
     let mut done: Vec<(u64, planner::SheetId)> = plans.iter().map(|p| (p.done_ns, p.id)).collect();
@@ -165,13 +166,17 @@ pub fn utilization(
     let length: std::collections::HashMap<planner::SheetId, f64> =
         requests.iter().map(|r| (r.id, r.length_m)).collect();
     let gap_m = s.scenario.planner.min_gap_mm * 1e-3;
-    let stays = planner::verify::stays(path, requests, plans, s.scenario.planner.forward_only);
     let mut out: Vec<(String, f64)> = rows(path)
         .into_iter()
         .filter_map(|m| {
-            let visits: Vec<(f64, f64)> = stays
+            // Sorted by module: this module's stays are one run of them.
+            let (lo, hi) = (
+                stays.partition_point(|st| st.module < m),
+                stays.partition_point(|st| st.module <= m),
+            );
+            let visits: Vec<(f64, f64)> = stays[lo..hi]
                 .iter()
-                .filter(|st| st.module == m && steady.contains(&st.sheet))
+                .filter(|st| steady.contains(&st.sheet))
                 .map(|st| {
                     let sheet_m = length.get(&st.sheet).copied().unwrap_or(0.0);
                     (st.enter_s, busy_s(path, m, st, sheet_m, gap_m))

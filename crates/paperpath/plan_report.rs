@@ -118,7 +118,9 @@ pub fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
         .filter(|(_, p)| p.is_ok())
         .map(|(r, _)| r.clone())
         .collect();
-    let violations = planner::verify::verify_sharing(
+    // One reconstruction of every transfer: the violations and the stays
+    // that the utilization measures.
+    let audit = planner::verify::audit(
         path,
         &asked,
         &ok,
@@ -174,9 +176,9 @@ pub fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
         throughput_bound_ppm: bound.sheets_per_min,
         bound_limited_by: bound.limited_by,
         planning_time_us: quantiles(&o.times_us),
-        in_order: !violations.iter().any(|v| v.contains("output '")),
-        violations: violations.len(),
-        violation_list: violations.into_iter().take(20).collect(),
+        in_order: !audit.violations.iter().any(|v| v.contains("output '")),
+        violations: audit.violations.len(),
+        violation_list: audit.violations.iter().take(20).cloned().collect(),
         fallbacks: ok.iter().filter(|p| p.fallback).count(),
         cycles: o
             .cycles
@@ -193,7 +195,7 @@ pub fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
                 from_page,
             })
             .collect(),
-        utilization: crate::plan_chart::utilization(s, &o.requests, &ok)
+        utilization: crate::plan_chart::utilization(s, &o.requests, &ok, &audit.stays)
             .into_iter()
             .map(|(module, busy)| UtilJson { module, busy })
             .collect(),

@@ -62,8 +62,33 @@ pub fn verify_sharing(
     forward_only: bool,
     sharing: Sharing,
 ) -> Vec<String> {
+    audit(path, requests, plans, min_gap_m, forward_only, sharing).violations
+}
+
+/// What [`audit`] finds: the violations ([`verify_sharing`]'s) and every
+/// sheet's stays ([`stays`]'), from one closed-loop reconstruction of each
+/// transfer (the costly part of both).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Audit {
+    /// One line per violation.
+    pub violations: Vec<String>,
+    /// Every planned sheet's stay in every module of its route, sorted by
+    /// module and entry time.
+    pub stays: Vec<Stay>,
+}
+
+/// [`verify_sharing`] and [`stays`] at once.
+pub fn audit(
+    path: &PaperPath,
+    requests: &[SheetRequest],
+    plans: &[SheetPlan],
+    min_gap_m: f64,
+    forward_only: bool,
+    sharing: Sharing,
+) -> Audit {
     let fixture = sharing == Sharing::Fixture;
     let mut v = Vec::new();
+    let mut stays = Vec::new();
     let by_id: HashMap<_, _> = plans.iter().map(|p| (p.id, p)).collect();
     if by_id.len() != plans.len() {
         v.push("a sheet is planned twice".into());
@@ -93,6 +118,12 @@ pub fn verify_sharing(
             let start = p.waypoints[i].s_m;
             let enter = p.waypoints[i].t_ns as f64 * 1e-9;
             let leave = time_at(&trajectory, p.waypoints[i + 1].s_m + r.length_m);
+            stays.push(Stay {
+                module: m,
+                sheet: r.id,
+                enter_s: enter,
+                leave_s: leave,
+            });
             // Half the planned gap: the reconstruction lands up to a sample
             // later than the plan's exact profile.
             let gap = 0.5 * min_gap_m / path.nominal_speed(lane);
@@ -186,7 +217,11 @@ pub fn verify_sharing(
         }
     }
     check_order(path, plans, &mut v);
-    v
+    sort_stays(&mut stays);
+    Audit {
+        violations: v,
+        stays,
+    }
 }
 
 /// Route continuity, ends, images on capable engines facing the right side.
@@ -480,10 +515,15 @@ pub fn stays(
             });
         }
     }
-    out.sort_by(|a, b| {
+    sort_stays(&mut out);
+    out
+}
+
+/// By module, then entry time.
+fn sort_stays(stays: &mut [Stay]) {
+    stays.sort_by(|a, b| {
         a.module
             .cmp(&b.module)
             .then(a.enter_s.total_cmp(&b.enter_s))
     });
-    out
 }

@@ -73,3 +73,44 @@ fn stays_start_at_the_waypoints_and_last_a_sheet_length_more() {
         "only {constant} constant-speed stays checked"
     );
 }
+
+/// `verify::audit` does in one pass what `verify_sharing` and `stays` do
+/// apart: the same violations and the same stays, on a clean plan and on
+/// one a sheet of which was moved onto another's time (so that there are
+/// violations to compare).
+#[test]
+fn an_audit_finds_what_the_verifier_and_the_stays_find_apart() {
+    use planner::verify::{Sharing, audit, verify_sharing};
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let job = Job {
+        sheets: [(Ink::Mono, None), (Ink::Colour, Some(Ink::Mono))].repeat(3),
+        start_ms: 0.0,
+        spacing_ms: 150.0,
+    };
+    let reqs = requests(&[job], 0.2794);
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let clean: Vec<SheetPlan> = plan_every(&mut planner, &reqs);
+    let mut clashing = clean.clone();
+    let (t1, t0) = (clashing[1].feed_ns, clashing[0].feed_ns);
+    for w in &mut clashing[1].waypoints {
+        w.t_ns = w.t_ns - t1 + t0;
+    }
+    clashing[1].feed_ns = t0;
+    for plans in [&clean, &clashing] {
+        let a = audit(&path, &reqs, plans, 0.02, false, Sharing::Fixture);
+        let v = verify_sharing(&path, &reqs, plans, 0.02, false, Sharing::Fixture);
+        assert_eq!(a.violations, v);
+        assert_eq!(a.stays, stays(&path, &reqs, plans, false));
+    }
+    assert!(
+        audit(&path, &reqs, &clean, 0.02, false, Sharing::Fixture)
+            .violations
+            .is_empty()
+    );
+    assert!(
+        !audit(&path, &reqs, &clashing, 0.02, false, Sharing::Fixture)
+            .violations
+            .is_empty()
+    );
+}
