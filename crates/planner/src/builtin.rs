@@ -36,7 +36,7 @@ struct Candidate {
     /// Holds spanning waits: (index in `compiled`, segment of its start,
     /// segment of its end); they follow the segments' holds.
     bridging: Vec<(usize, usize, usize)>,
-    /// Segment of each hold's start and end, parallel to `holds`.
+    /// Segment of each hold's start and end, parallel to `compiled`.
     hold_segs: Vec<(usize, usize)>,
     tray_ns: u64,
     /// Images made on an engine able to print more than they need (mono on

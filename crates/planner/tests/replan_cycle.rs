@@ -122,3 +122,65 @@ fn a_replan_frees_the_output_of_a_job_whose_sheets_are_all_kept() {
         report.replanned.len()
     );
 }
+
+/// Two re-plans in a row, each with another engine failed: the second
+/// planner inherits the first's resource index (which the first re-plan's
+/// new routes grew), and the sheets each keeps — fed before it, on holds
+/// compiled against the table of the planner that planned them — still
+/// block the sheets planned after it: the whole verifies clean, and no
+/// sheet planned after a re-plan enters an engine failed by then.
+#[test]
+fn two_replans_in_a_row_keep_every_earlier_sheet_in_the_way() {
+    let path = parc();
+    let sheets = [
+        (Ink::Mono, Some(Ink::Colour)),
+        (Ink::Colour, None),
+        (Ink::Mono, None),
+    ]
+    .repeat(12);
+    let job = Job {
+        sheets,
+        start_ms: 0.0,
+        spacing_ms: 150.0,
+    };
+    let reqs: Vec<SheetRequest> = requests(&[job], 0.2794);
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let mut plans: Vec<SheetPlan> = plan_every(&mut planner, &reqs);
+    let mut failed = Vec::new();
+    let mut unserved = Vec::new();
+    for (k, engine) in ["engine-2", "engine-4"].into_iter().enumerate() {
+        let done = plans.iter().map(|p| p.done_ns).max().unwrap_or(0);
+        let now = done * (k as u64 + 1) / 4;
+        failed.push(path.module(engine).expect("an engine of the fixture"));
+        let report = planner.replan(now, &failed);
+        assert!(
+            !report.replanned.is_empty(),
+            "re-plan {k} plans sheets again"
+        );
+        unserved.extend(report.unserved.iter().map(|u| u.0));
+        for p in &report.replanned {
+            let enters = |&l: &usize| failed.contains(&path.lanes[l].module);
+            assert!(
+                !p.route.lanes.iter().any(enters),
+                "{:?} enters a failed engine",
+                p.id
+            );
+        }
+        plans = planner.plans().cloned().collect();
+    }
+    // Every sheet is kept, planned again, or reported unserved (fed
+    // already towards an engine that failed), none twice.
+    for r in &reqs {
+        let planned = plans.iter().filter(|p| p.id == r.id).count();
+        assert!(planned == 1 || unserved.contains(&r.id), "{:?} lost", r.id);
+        assert!(planned <= 1, "{:?} planned twice", r.id);
+    }
+    let cfg = PlannerConfig::default();
+    let kept: Vec<SheetRequest> = reqs
+        .iter()
+        .filter(|r| plans.iter().any(|p| p.id == r.id))
+        .cloned()
+        .collect();
+    let findings = verify(&path, &kept, &plans, cfg.min_gap_m, cfg.forward_only);
+    assert!(findings.is_empty(), "{findings:?}");
+}

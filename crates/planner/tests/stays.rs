@@ -74,13 +74,13 @@ fn stays_start_at_the_waypoints_and_last_a_sheet_length_more() {
     );
 }
 
-/// `verify::audit` does in one pass what `verify_sharing` and `stays` do
-/// apart: the same violations and the same stays, on a clean plan and on
-/// one a sheet of which was moved onto another's time (so that there are
-/// violations to compare).
+/// `verify::audit`'s stays (from the reconstruction its violations come
+/// from; `verify_sharing` is its violations) are `stays`', under either
+/// sharing rule, on a clean plan and on one a sheet of which was moved onto
+/// another's time; its violations are none, then some.
 #[test]
 fn an_audit_finds_what_the_verifier_and_the_stays_find_apart() {
-    use planner::verify::{Sharing, audit, verify_sharing};
+    use planner::verify::{Sharing, audit};
     let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
     let path = PaperPath::build(&spec).expect("valid fixture");
     let job = Job {
@@ -98,10 +98,10 @@ fn an_audit_finds_what_the_verifier_and_the_stays_find_apart() {
     }
     clashing[1].feed_ns = t0;
     for plans in [&clean, &clashing] {
-        let a = audit(&path, &reqs, plans, 0.02, false, Sharing::Fixture);
-        let v = verify_sharing(&path, &reqs, plans, 0.02, false, Sharing::Fixture);
-        assert_eq!(a.violations, v);
-        assert_eq!(a.stays, stays(&path, &reqs, plans, false));
+        for sharing in [Sharing::Fixture, Sharing::Domain] {
+            let a = audit(&path, &reqs, plans, 0.02, false, sharing);
+            assert_eq!(a.stays, stays(&path, &reqs, plans, false));
+        }
     }
     assert!(
         audit(&path, &reqs, &clean, 0.02, false, Sharing::Fixture)

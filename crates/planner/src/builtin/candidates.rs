@@ -190,17 +190,7 @@ impl BuiltinPlanner<'_> {
                         continue;
                     };
                     let mut holds = self.holds(&shape);
-                    // Scarce resources first: a conflict there restarts the fit
-                    // before the many nip holds are scanned.
-                    holds.sort_by_key(|h| {
-                        !matches!(
-                            h.resource,
-                            Resource::Imaging(_)
-                                | Resource::Module(_)
-                                | Resource::DirectorLane(..)
-                                | Resource::Feed(_)
-                        )
-                    });
+                    scarce_first(&mut holds);
                     let tray_ns = *shape.port_ns.last().unwrap_or(&0);
                     let waste = self.waste(marks, &combo);
                     let candidate = Candidate {
@@ -273,4 +263,18 @@ impl BuiltinPlanner<'_> {
             .count();
         n as u32
     }
+}
+
+/// Scarce resources first (a stable sort): a conflict there restarts a fit
+/// before the many nip holds are scanned.
+pub(super) fn scarce_first(holds: &mut [Hold]) {
+    holds.sort_by_key(|h| {
+        !matches!(
+            h.resource,
+            Resource::Imaging(_)
+                | Resource::Module(_)
+                | Resource::DirectorLane(..)
+                | Resource::Feed(_)
+        )
+    });
 }

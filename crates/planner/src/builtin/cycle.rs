@@ -406,12 +406,23 @@ impl BuiltinPlanner<'_> {
         let Some(&output) = self.allowed_outputs(&job[0]).first() else {
             return;
         };
-        let deadline = Deadline::start(self.config.deadline);
         // The pattern of kinds, and one of at most 8 up to inks (see
         // [`kinds`]) when the kinds repeat with none or a longer one: the
         // shorter period per sheet wins.
+        let patterns = self.slot_kinds(job);
+        // Their candidates first (those for cycles only are built when a
+        // cycle first asks): building them is not searching, so the
+        // deadline starts after it. A cycle's slots are its first
+        // `p · ⌈8/p⌉ < p + 8` sheets as printed.
+        for kinds in &patterns {
+            let first = &job[..job.len().min(kinds.len() + 8)];
+            for r in &kinds::printed(first, kinds) {
+                let _ = self.candidates(r, output);
+            }
+        }
+        let deadline = Deadline::start(self.config.deadline);
         let mut best: Option<(f64, Cycle)> = None;
-        for kinds in self.slot_kinds(job) {
+        for kinds in patterns {
             self.cycle_on(job, &kinds, output, deadline, &mut best);
         }
         if let Some((_, mut c)) = best {

@@ -167,7 +167,9 @@ fn mono_duplex(path: &PaperPath) -> SheetRequest {
 /// A candidate's holds as `split_segments` lays them out: each segment's a
 /// contiguous range of the compiled holds, in segment order, then those
 /// spanning a wait; every hold in exactly one place, and in the segment its
-/// own span says (the waits at the shape's rest ports).
+/// own span says (the waits at the shape's rest ports); within each, in the
+/// order the shape's holds have scarce resources first (the greedy's lower
+/// bound reads a segment's first holds).
 #[test]
 fn a_candidates_holds_lie_segment_by_segment_then_across_waits() {
     let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
@@ -207,6 +209,18 @@ fn a_candidates_holds_lie_segment_by_segment_then_across_waits() {
             for h in c.segment(k) {
                 let (s, e) = crate::reserve::Reservations::span(h);
                 assert_eq!((seg(s), seg(e).max(seg(s))), (k, k));
+            }
+        }
+        let mut holds = planner.holds(&c.shape);
+        super::candidates::scarce_first(&mut holds);
+        let original = planner.reservations.compile(&holds);
+        assert_eq!(original.len(), c.compiled.len());
+        let runs = c.segments.iter().cloned().chain([next..c.compiled.len()]);
+        for range in runs {
+            // A subsequence of the original order.
+            let mut rest = original.iter();
+            for h in &c.compiled[range] {
+                assert!(rest.any(|o| o == h), "a hold out of its order");
             }
         }
         let across: Vec<usize> = c.bridging.iter().map(|&(i, _, _)| i).collect();

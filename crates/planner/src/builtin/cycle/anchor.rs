@@ -53,10 +53,15 @@ impl BuiltinPlanner<'_> {
             for q in 0..cycles {
                 for (c, rel) in &cycle.slots {
                     let at = |k: usize| u64::try_from(base + q * period + rel[k]).ok();
+                    // A segment before time zero first, whatever the order
+                    // of the holds: then a period later.
+                    if (0..rel.len()).any(|k| at(k).is_none()) {
+                        base += period;
+                        continue 'moves;
+                    }
                     for (h, &(a, b)) in c.compiled.iter().zip(&c.hold_segs) {
                         let (Some(sa), Some(sb)) = (at(a), at(b)) else {
-                            base += period;
-                            continue 'moves;
+                            continue;
                         };
                         if let Some(end) = self.reservations.conflict_split(h, sa, sb) {
                             let (start, _) = Reservations::span(h);
