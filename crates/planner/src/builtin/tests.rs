@@ -215,7 +215,11 @@ fn a_candidates_holds_lie_segment_by_segment_then_across_waits() {
         super::candidates::scarce_first(&mut holds);
         let original = planner.reservations.compile(&holds);
         assert_eq!(original.len(), c.compiled.len());
-        let runs = c.segments.iter().cloned().chain([next..c.compiled.len()]);
+        let runs = c
+            .segments
+            .iter()
+            .cloned()
+            .chain(std::iter::once(next..c.compiled.len()));
         for range in runs {
             // A subsequence of the original order.
             let mut rest = original.iter();
