@@ -8,8 +8,10 @@
 //! block of 8 shuffled), planned sheet by sheet, and in a pattern of 16
 //! (every other block's seventh sheet colour), which repeats only up to
 //! inks and goes on a cycle of its covering pattern of 8. Also the mixed and duplex jobs turned over only on the return path (the
-//! engines' inverting exits failed), and the embedded default scenario
-//! (three overlapping jobs).
+//! engines' inverting exits failed), the embedded default scenario
+//! (three overlapping jobs), and 1 200 shuffled sheets released at once
+//! (each sheet's fit bounded by its tray bound, not by the release that
+//! every planned sheet lies after).
 //!
 //! Every figure is what `paperpath plan --json` reports (this runs the
 //! binary). Throughput is deterministic; planning times depend on the
@@ -52,13 +54,23 @@ const KINDS: [&str; 8] = [
 
 /// 240 sheets as a `--set` override: block `b` of 8 is `block(b)`.
 fn sheets(block: impl Fn(usize) -> Vec<&'static str>) -> String {
-    let list: Vec<&str> = (0..30).flat_map(block).collect();
+    sheets_of(30, block)
+}
+
+/// `8 · blocks` sheets as a `--set` override: block `b` is `block(b)`.
+fn sheets_of(blocks: usize, block: impl Fn(usize) -> Vec<&'static str>) -> String {
+    let list: Vec<&str> = (0..blocks).flat_map(block).collect();
     format!("jobs[0].sheets=List([{}])", list.join(", "))
 }
 
 /// The mixed job with each block of 8 shuffled (a fixed xorshift stream):
 /// the same sheets per block, no repeating pattern.
 fn shuffled() -> String {
+    shuffled_of(30)
+}
+
+/// [`shuffled`] with `n` blocks.
+fn shuffled_of(n: usize) -> String {
     let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
     let mut next = move || {
         x ^= x << 13;
@@ -66,7 +78,7 @@ fn shuffled() -> String {
         x ^= x << 17;
         x
     };
-    let blocks: Vec<Vec<&str>> = (0..30)
+    let blocks: Vec<Vec<&str>> = (0..n)
         .map(|_| {
             let mut b = KINDS.to_vec();
             for i in (1..b.len()).rev() {
@@ -75,7 +87,7 @@ fn shuffled() -> String {
             b
         })
         .collect();
-    sheets(|k| blocks[k].clone())
+    sheets_of(n, |k| blocks[k].clone())
 }
 
 /// The mixed job with the seventh sheet of every other block colour:
@@ -131,6 +143,10 @@ fn main() {
     }
     if let Some(r) = plan(None, &[]) {
         row("default scenario", 4, &r);
+    }
+    let at_once = shuffled_of(150);
+    if let Some(r) = plan(Some(&long), &[&at_once, "jobs[0].release=At(t_ms: 0.0)"]) {
+        row("shuffled 1200, at once", 4, &r);
     }
 }
 

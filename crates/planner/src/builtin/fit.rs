@@ -4,14 +4,25 @@
 use super::{BuiltinPlanner, Candidate};
 use crate::reserve::Reservations;
 
+/// How far before its tray bound a sheet's fit looks, per wait, ns (5 s):
+/// a sheet fed earlier would rest that long in an inverter or before a
+/// merge, holding it. Without the bound, a job released all at once had
+/// each fit walk back through every sheet planned before it to the
+/// release (the 1 200th sheet of a random job: 4.8 ms, p99 1.9 ms; with
+/// it 0.4 ms, with every plan of the benches and scenarios unchanged).
+const REST_LOOKBACK_NS: u64 = 5_000_000_000;
+
 impl BuiltinPlanner<'_> {
     /// Feed time and the shift of every later segment (after each wait):
     /// segment by segment, each at its earliest fit after the previous one;
     /// a hold spanning a wait (the inverter holding the resting sheet) that
     /// meets a committed interval restarts the fit after that interval.
-    /// The last segment also respects the output order (`arrival_min`).
+    /// The last segment also respects the output order (`t_min`); the feed
+    /// is at most [`REST_LOOKBACK_NS`] per wait before it.
     pub(super) fn fit(&self, c: &Candidate, release: u64, t_min: u64) -> Vec<u64> {
-        Self::fit_in(&self.reservations, c, release, t_min)
+        let waits = c.segments.len().saturating_sub(1) as u64;
+        let floor = t_min.saturating_sub(waits.saturating_mul(REST_LOOKBACK_NS));
+        Self::fit_in(&self.reservations, c, release.max(floor), t_min)
     }
 
     /// [`Self::fit`] against the reservations `res`.
