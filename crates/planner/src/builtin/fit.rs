@@ -142,31 +142,21 @@ impl BuiltinPlanner<'_> {
 /// arrival at its entry (an inverter, a split's gate, a cross director) is
 /// held meanwhile, as the verifier counts it. A hold ending at a wait's time ends before it.
 pub(super) fn split_segments(c: &mut Candidate) {
-    let waits: Vec<u64> = c
-        .shape
-        .buffers
-        .iter()
-        .map(|&b| c.shape.port_ns[b])
-        .collect();
-    let seg_start = |t: u64| waits.iter().filter(|&&w| w < t).count();
-    let seg_end = |t: u64| waits.iter().filter(|&&w| w < t).count();
+    let waits = Waits::of(c);
     let segs: Vec<(usize, usize)> = c
         .compiled
         .iter()
-        .map(|h| {
-            let (s, e) = Reservations::span(h);
-            (seg_start(s), seg_end(e).max(seg_start(s)))
-        })
+        .map(|h| waits.segments(Reservations::span(h)))
         .collect();
     // Segment by segment, then the holds spanning waits, each in its order
     // (a stable sort: the scarcest holds stay first within a segment).
-    let bridging = waits.len() + 1;
+    let bridging = waits.0.len() + 1;
     let key = |&(a, b): &(usize, usize)| if a == b { a } else { bridging };
     let mut order: Vec<usize> = (0..segs.len()).collect();
     order.sort_by_key(|&i| key(&segs[i]));
     permute(&mut c.compiled, &order);
     c.hold_segs = order.iter().map(|&i| segs[i]).collect();
-    c.segments = (0..=waits.len())
+    c.segments = (0..=waits.0.len())
         .map(|k| {
             let lo = c.hold_segs.partition_point(|x| key(x) < k);
             let hi = c.hold_segs.partition_point(|x| key(x) <= k);
@@ -183,4 +173,26 @@ pub(super) fn split_segments(c: &mut Candidate) {
 fn permute<T>(v: &mut Vec<T>, order: &[usize]) {
     let mut taken: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
     *v = order.iter().filter_map(|&i| taken[i].take()).collect();
+}
+
+/// The nominal times of a candidate's waits (its shape's rest ports), ns.
+pub(super) struct Waits(pub(super) Vec<u64>);
+
+impl Waits {
+    pub(super) fn of(c: &Candidate) -> Waits {
+        Waits(
+            c.shape
+                .buffers
+                .iter()
+                .map(|&b| c.shape.port_ns[b])
+                .collect(),
+        )
+    }
+
+    /// The segments of a hold's start and end (after every wait strictly
+    /// before each; an end in the start's segment or later).
+    pub(super) fn segments(&self, (start, end): (u64, u64)) -> (usize, usize) {
+        let seg = |t: u64| self.0.iter().filter(|&&w| w < t).count();
+        (seg(start), seg(end).max(seg(start)))
+    }
 }

@@ -193,22 +193,16 @@ fn a_candidates_holds_lie_segment_by_segment_then_across_waits() {
         "some candidates rest (in an inverter, before rejoining)"
     );
     for c in &cands {
-        let waits: Vec<u64> = c
-            .shape
-            .buffers
-            .iter()
-            .map(|&b| c.shape.port_ns[b])
-            .collect();
-        let seg = |t: u64| waits.iter().filter(|&&w| w < t).count();
-        assert_eq!(c.segments.len(), waits.len() + 1);
+        let waits = super::fit::Waits::of(c);
+        assert_eq!(c.segments.len(), waits.0.len() + 1);
         assert_eq!(c.hold_segs.len(), c.compiled.len());
         let mut next = 0;
         for (k, range) in c.segments.iter().enumerate() {
             assert_eq!(range.start, next, "segment {k} follows the one before");
             next = range.end;
             for h in c.segment(k) {
-                let (s, e) = crate::reserve::Reservations::span(h);
-                assert_eq!((seg(s), seg(e).max(seg(s))), (k, k));
+                let span = crate::reserve::Reservations::span(h);
+                assert_eq!(waits.segments(span), (k, k));
             }
         }
         let mut holds = planner.holds(&c.shape);
@@ -230,9 +224,11 @@ fn a_candidates_holds_lie_segment_by_segment_then_across_waits() {
         let across: Vec<usize> = c.bridging.iter().map(|&(i, _, _)| i).collect();
         assert_eq!(across, (next..c.compiled.len()).collect::<Vec<_>>());
         for (h, a, b) in c.bridging() {
-            let (s, e) = crate::reserve::Reservations::span(h);
             assert!(a < b);
-            assert_eq!((seg(s), seg(e)), (a, b));
+            assert_eq!(
+                waits.segments(crate::reserve::Reservations::span(h)),
+                (a, b)
+            );
         }
     }
 }

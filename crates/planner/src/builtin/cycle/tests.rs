@@ -88,15 +88,9 @@ fn the_search_places_a_duplex_cycle_where_the_greedy_cannot() {
     for (slot, (c, rel)) in cycle.slots.iter().enumerate() {
         // The shape's holds, each in the segment of its start and of its
         // end (after every wait before it).
-        let waits: Vec<u64> = c
-            .shape
-            .buffers
-            .iter()
-            .map(|&b| c.shape.port_ns[b])
-            .collect();
-        let seg = |t: u64| waits.iter().filter(|&&w| w < t).count();
+        let waits = crate::builtin::fit::Waits::of(c);
         for h in planner.holds(&c.shape) {
-            let (a, b) = (seg(h.start), seg(h.end).max(seg(h.start)));
+            let (a, b) = waits.segments((h.start, h.end));
             let (s, e) = (h.start as i64 + rel[a], h.end as i64 + rel[b]);
             holds.push((slot, h.clone(), s, e));
         }
