@@ -46,9 +46,14 @@
 //! 3. **Search.** Best-first over candidates by a lower bound on completion:
 //!    `max(release, output order) + route time`. Each candidate is scheduled
 //!    at the earliest feed time at which none of its holds meets a committed
-//!    interval; the search stops when the best completion found is no later
-//!    than the next candidate's bound, so it returns the earliest completion
-//!    over all candidates (the bound is admissible: scheduling only delays).
+//!    interval (a candidate that rests on its way, feeding no more than 5 s
+//!    per rest before its last segment's earliest start: fed earlier it
+//!    would rest longer, holding what it rests in; without the bound a job
+//!    released at once had every such fit search back to the release
+//!    through every sheet planned before it); the search stops when the
+//!    best completion found is no later than the next candidate's bound, so
+//!    it returns the earliest completion over all candidates (the bound is
+//!    admissible: scheduling only delays).
 //! 4. **Deadline and fallback.** `max_evaluations` caps the candidates
 //!    scheduled per sheet (a deadline in work, so plans stay deterministic);
 //!    when it cuts the search, the best so far is kept — at least the
