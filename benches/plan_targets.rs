@@ -10,8 +10,8 @@
 //! inks and goes on a cycle of its covering pattern of 8. Also the mixed and duplex jobs turned over only on the return path (the
 //! engines' inverting exits failed), the embedded default scenario
 //! (three overlapping jobs), and 1 200 shuffled sheets released at once
-//! (each sheet's fit bounded by its tray bound, not by the release that
-//! every planned sheet lies after).
+//! (each sheet's fit looks back from its output-order bound, not from the
+//! release that every planned sheet lies after).
 //!
 //! Every figure is what `paperpath plan --json` reports (this runs the
 //! binary). Throughput is deterministic; planning times depend on the

@@ -139,9 +139,13 @@ fn delivered(plans: &[planner::SheetPlan], bound_ppm: f64) -> Panel {
 /// first: over the visits of the sheets of the middle 80 % of tray arrivals
 /// (the sheets `throughput_ppm` counts), the mean capacity a visit uses
 /// ([`busy_s`], as the throughput bound counts it) times the visits per
-/// second (from the first visit's entry to the last's). 1.0 is a module
-/// taking sheets as fast as it can: it sets the pace. Modules with fewer
-/// than two such visits are left out.
+/// second: visits per such sheet times their rate at the tray (from the
+/// first's arrival to the last's), so that a module every sheet crosses
+/// once is as busy as the throughput's share of what it can take, in
+/// whatever order the sheets' routes reach it (on a cycle whose slots take
+/// different routes, timing the visits' own first and last entries was off
+/// by 4 %). 1.0 is a module taking sheets as fast as it can: it sets the
+/// pace. Modules with fewer than two such visits are left out.
 pub fn utilization(
     s: &LoadedScenario,
     requests: &[planner::SheetRequest],
@@ -157,6 +161,12 @@ pub fn utilization(
     } else {
         (0, n.saturating_sub(1))
     };
+    let window = done.get(a..=b).unwrap_or(&[]);
+    let (first, last) = (window.first().map(|d| d.0), window.last().map(|d| d.0));
+    let tray_span_s = last
+        .zip(first)
+        .map_or(0.0, |(l, f)| l.saturating_sub(f) as f64 * 1e-9);
+    let tray_rate = window.len().saturating_sub(1) as f64 / tray_span_s;
     let steady: std::collections::HashSet<planner::SheetId> = done
         .get(a..=b)
         .unwrap_or(&[])
@@ -174,19 +184,19 @@ pub fn utilization(
                 stays.partition_point(|st| st.module < m),
                 stays.partition_point(|st| st.module <= m),
             );
-            let visits: Vec<(f64, f64)> = stays[lo..hi]
+            let visits: Vec<f64> = stays[lo..hi]
                 .iter()
                 .filter(|st| steady.contains(&st.sheet))
                 .map(|st| {
                     let sheet_m = length.get(&st.sheet).copied().unwrap_or(0.0);
-                    (st.enter_s, busy_s(path, m, st, sheet_m, gap_m))
+                    busy_s(path, m, st, sheet_m, gap_m)
                 })
                 .collect();
             let k = visits.len();
-            let span = visits.last()?.0 - visits.first()?.0;
-            (k >= 2 && span > 0.0).then(|| {
-                let mean: f64 = visits.iter().map(|v| v.1).sum::<f64>() / k as f64;
-                (path.modules[m].id.clone(), mean * (k - 1) as f64 / span)
+            (k >= 2 && tray_rate.is_finite() && tray_rate > 0.0).then(|| {
+                let used: f64 = visits.iter().sum();
+                let per_sheet = used / window.len() as f64;
+                (path.modules[m].id.clone(), per_sheet * tray_rate)
             })
         })
         .collect();

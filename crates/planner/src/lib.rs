@@ -47,13 +47,14 @@
 //!    `max(release, output order) + route time`. Each candidate is scheduled
 //!    at the earliest feed time at which none of its holds meets a committed
 //!    interval (a candidate that rests on its way, feeding no more than 5 s
-//!    per rest before its last segment's earliest start: fed earlier it
-//!    would rest longer, holding what it rests in; without the bound a job
-//!    released at once had every such fit search back to the release
-//!    through every sheet planned before it); the search stops when the
-//!    best completion found is no later than the next candidate's bound, so
-//!    it returns the earliest completion over all candidates (the bound is
-//!    admissible: scheduling only delays).
+//!    per rest, in all, before its last segment's earliest start: fed
+//!    earlier it would rest longer, holding what it rests in; without the
+//!    bound a job released at once had every such fit search back to the
+//!    release through every sheet planned before it); the search stops when
+//!    the best completion found is no later than the next candidate's bound,
+//!    so it returns the earliest completion over all candidates, among fits
+//!    that rest no longer than that (the bound is admissible: scheduling
+//!    only delays).
 //! 4. **Deadline and fallback.** `max_evaluations` caps the candidates
 //!    scheduled per sheet (a deadline in work, so plans stay deterministic);
 //!    when it cuts the search, the best so far is kept — at least the
@@ -83,7 +84,13 @@
 //!    (`PlannerConfig::cycle_search`, scenario `planner.cycle_search`; 0
 //!    turns it off; deterministic on every machine; the mixed job of
 //!    `scenarios/mixed-long.ron`, which the greedy placement cycles at 66 %
-//!    of the bound, runs at 83 %). No
+//!    of the bound, runs at 83 %). Then other *engine assignments* (the
+//!    engines that make each slot's images), drawn from those of the slot's
+//!    candidates up to 2.5 times its quickest route, each searched with its
+//!    candidates alone one step below the best period so far: the search's
+//!    earliest-finishing fits keep to the quickest routes, and slower ones
+//!    through other engines relieve what those share (the mixed job: 87 %,
+//!    `builtin/cycle/assign.rs`). No
 //!    guarantee of the shortest period: the search is cut by its budget,
 //!    and a period that does not place ends it. Each sheet of the job then takes its
 //!    slot's candidate exactly on the cycle's grid when the real

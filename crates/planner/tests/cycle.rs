@@ -153,12 +153,12 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     let (plans, findings, ppm, bound) = plan_job(mixed(96));
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // On its cycle the planner reaches 166.9 ppm on 240 such sheets (bound
-    // 200.4, the output's; 131.6 with the greedy placement alone). The
-    // floor fails with each feeder's candidates sorted on their own (162.8
-    // ppm on 240 sheets, 81.1 % on these 96).
+    // On its cycle the planner reaches 174.1 ppm on 240 such sheets (bound
+    // 200.4, the output's; 131.6 with the greedy placement alone, 166.9
+    // with the search but no other engine assignments, 83.3 %). The floor
+    // fails without the assignments (86.7 % on these 96 with them).
     assert!(
-        ppm >= 0.82 * bound,
+        ppm >= 0.86 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }
@@ -320,7 +320,9 @@ fn a_replan_puts_the_rest_of_a_job_back_on_a_cycle() {
         let mut planner = BuiltinPlanner::new(&path, cfg.clone());
         let before: Vec<SheetPlan> = plan_every(&mut planner, &reqs);
         assert_eq!(planner.cycles().len(), 1);
-        let now = before[24].feed_ns - 1;
+        // Just before the first of pages 24 on is fed (a cycle feeds a
+        // slot on a long route pages ahead of its place at the tray).
+        let now = before[24..].iter().map(|p| p.feed_ns).min().unwrap_or(1) - 1;
         planner.set_cycles(cycles);
         let report = planner.replan(now, &[]);
         assert!(report.unserved.is_empty(), "{:?}", report.unserved);

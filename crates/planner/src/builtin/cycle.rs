@@ -22,6 +22,7 @@
 //! (still against the real reservations, so nothing is ever double-booked).
 
 mod anchor;
+mod assign;
 mod kinds;
 mod layout;
 mod search;
@@ -214,7 +215,29 @@ impl BuiltinPlanner<'_> {
                 }
             }
         }
+        // Then other engine assignments, round slower routes ([`assign`]).
+        let best = match best {
+            Some(c) if self.config.cycle_search > 0 => {
+                let wide = self.assignable(slots, output);
+                Some(self.assign_engines(&wide, t_bound, (c, k), deadline))
+            }
+            other => other,
+        };
         best.map(|c| self.without_tails(&cands, c, deadline))
+    }
+
+    /// Each slot's candidates up to [`assign::LONGEST`] times its quickest.
+    fn assignable(&mut self, slots: &[SheetRequest], output: ModuleIx) -> Vec<Vec<Arc<Candidate>>> {
+        let (num, den) = assign::LONGEST;
+        slots
+            .iter()
+            .map(|r| {
+                let all = self.candidates(r, output);
+                let fastest = all.iter().map(|c| c.tray_ns).min().unwrap_or(0);
+                let limit = fastest.saturating_mul(num) / den;
+                all.into_iter().filter(|c| c.tray_ns <= limit).collect()
+            })
+            .collect()
     }
 
     /// `cycle`, or else one at its period in which no sheet waits after its

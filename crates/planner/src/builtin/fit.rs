@@ -4,12 +4,15 @@
 use super::{BuiltinPlanner, Candidate};
 use crate::reserve::Reservations;
 
-/// How far before its tray bound a sheet's fit looks, per wait, ns (5 s):
-/// a sheet fed earlier would rest that long in an inverter or before a
-/// merge, holding it. Without the bound, a job released all at once had
-/// each fit walk back through every sheet planned before it to the
-/// release (the 1 200th sheet of a random job: 4.8 ms, p99 1.9 ms; with
-/// it 0.4 ms, with every plan of the benches and scenarios unchanged).
+/// How far before the earliest start of its last segment (its tray bound
+/// less the route time) a sheet's fit looks, per wait, ns (5 s; for all its
+/// waits together, this many times): a sheet fed earlier would rest longer
+/// in an inverter or before a merge, holding it. Without the bound, a job
+/// released all at once had each fit walk back through every sheet planned
+/// before it to the release (1 200 random sheets: p99 2.1 ms, 0.59 s in
+/// all; with it 0.44 ms, 0.15 s, and every plan of the benches and
+/// scenarios unchanged; a few sheets of such jobs round the return path
+/// are fed up to 42 ms later, done at the same time).
 const REST_LOOKBACK_NS: u64 = 5_000_000_000;
 
 impl BuiltinPlanner<'_> {
@@ -25,7 +28,8 @@ impl BuiltinPlanner<'_> {
         Self::fit_in(&self.reservations, c, release.max(floor), t_min)
     }
 
-    /// [`Self::fit`] against the reservations `res`.
+    /// [`Self::fit`] against the reservations `res`, without its look-back
+    /// bound: the feed from `release`.
     pub(super) fn fit_in(res: &Reservations, c: &Candidate, release: u64, t_min: u64) -> Vec<u64> {
         // With no limit a fit always exists (every conflict moves past an
         // interval, and there are finitely many).
