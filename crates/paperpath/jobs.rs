@@ -82,6 +82,7 @@ pub fn config(s: &LoadedScenario) -> PlannerConfig {
         imported: None,
         cycles: p.cycles,
         cycle_search: p.cycle_search as usize,
+        cycle_assignments: p.cycle_assignments as usize,
         avoid: s
             .scenario
             .disturbances

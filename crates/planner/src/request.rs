@@ -62,6 +62,10 @@ pub struct PlannerConfig {
     /// of one slot) per slot order and period. 0: the greedy placement
     /// only. Counted in work, so plans stay deterministic.
     pub cycle_search: usize,
+    /// Engine assignments searched after the cycle search (each slot's
+    /// engines fixed, see `builtin/cycle/assign.rs`); 0: none. Counted,
+    /// so plans stay deterministic.
+    pub cycle_assignments: usize,
 }
 
 /// The law a module's transfers use.
@@ -90,6 +94,7 @@ impl Default for PlannerConfig {
             imported: None,
             cycles: true,
             cycle_search: 150,
+            cycle_assignments: 8,
         }
     }
 }

@@ -163,6 +163,37 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     );
 }
 
+/// The engine assignments tried after the search shorten the mixed job's
+/// cycle (2.874 s without them, 2.754 s with the default 8); 0 keeps the
+/// search's own.
+#[test]
+fn engine_assignments_after_the_search_shorten_the_mixed_cycle() {
+    let path = parc();
+    let job = Job {
+        sheets: mixed(32),
+        start_ms: 0.0,
+        spacing_ms: 100.0,
+    };
+    let reqs = requests(&[job], 0.2794);
+    let period = |cycle_assignments: usize| {
+        let cfg = PlannerConfig {
+            cycle_assignments,
+            ..PlannerConfig::default()
+        };
+        let (_, cycles) = plan_checked(&path, &reqs, &cfg);
+        assert_eq!(cycles.len(), 1, "the job goes on a cycle");
+        (cycles[0].1, cycles[0].2)
+    };
+    let (none, some) = (period(0), period(8));
+    assert_eq!((none.0, some.0), (8, 8), "8 sheets a cycle");
+    assert!(
+        some.1 * 100 <= none.1 * 97,
+        "{} ns with assignments, {} ns without",
+        some.1,
+        none.1
+    );
+}
+
 /// Simplex sheets leave through one output: its lane's pitch bounds them
 /// (200.4 ppm). Sheets from the four engines merge onto highway 1 through
 /// its on-ramps, whose gates are held only while a sheet passes the half of

@@ -271,6 +271,12 @@ pub struct PlannerSection {
     /// finds shorter cycles on some jobs, at the cost of the job's first
     /// sheet's planning time. Default: 150.
     pub cycle_search: u32,
+    /// Engine assignments searched after that search (each slot's engines
+    /// fixed, from its candidates up to 2.5 times its quickest route; 0:
+    /// none). Each costs a search; more can find shorter cycles (the mixed
+    /// job of `mixed-long.ron`: 166.9 ppm with none, 174.1 with 8).
+    /// Default: 8.
+    pub cycle_assignments: u32,
 }
 
 impl Default for PlannerSection {
@@ -282,6 +288,7 @@ impl Default for PlannerSection {
             min_gap_mm: 20.0,
             cycles: true,
             cycle_search: 150,
+            cycle_assignments: 8,
         }
     }
 }

@@ -217,7 +217,7 @@ impl BuiltinPlanner<'_> {
         }
         // Then other engine assignments, round slower routes ([`assign`]).
         let best = match best {
-            Some(c) if self.config.cycle_search > 0 => {
+            Some(c) if self.config.cycle_search > 0 && self.config.cycle_assignments > 0 => {
                 let wide = self.assignable(slots, output);
                 Some(self.assign_engines(&wide, t_bound, (c, k), deadline))
             }

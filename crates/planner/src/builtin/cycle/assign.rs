@@ -17,19 +17,17 @@
 //! draws come from a fixed pseudo-random stream (biased to quicker
 //! assignments), an assignment whose busiest engine images for most of the
 //! period tried ([`BUSIEST`]) is skipped unsearched, and at most
-//! [`ASSIGNMENTS`] are searched: counted, so the cycle is the same on every
-//! machine. On the mixed job: 174.1 ppm (2.754 s), from 166.9.
+//! `PlannerConfig::cycle_assignments` (default 8) are searched: counted,
+//! so the cycle is the same on every machine. On the mixed job: 174.1 ppm
+//! (2.754 s), from 166.9; its first sheet takes 5 s rather than 2 (each
+//! assignment 0.2–0.5 s). The draws are luck: other streams found 166.9
+//! (four of six), 168.5 and 178.9 ppm with 8, and 168.5–171.2 with 32.
 
 use super::{Cycle, Deadline};
 use crate::builtin::{BuiltinPlanner, Candidate};
 use std::collections::HashMap;
 use std::sync::Arc;
 use topology::{ModuleIx, ModuleKind};
-
-/// Assignments searched per cycle size. On the mixed job the first 6 find
-/// its best cycle (2.754 s), and 48 none shorter; each costs 0.2–0.5 s of
-/// the job's first sheet (2.1 s without them, 5.1 s with 8).
-pub(super) const ASSIGNMENTS: usize = 8;
 
 /// An assignment is searched only if no engine images for more than this
 /// share of the period tried (numerator, denominator): 9/10. No cycle the
@@ -65,7 +63,7 @@ impl BuiltinPlanner<'_> {
         let mut searched = 0;
         let mut tried: Vec<Vec<usize>> = Vec::new();
         for _ in 0..DRAWS {
-            if searched == ASSIGNMENTS || best_k == 0 || deadline.passed() {
+            if searched == self.config.cycle_assignments || best_k == 0 || deadline.passed() {
                 break;
             }
             let pick: Vec<usize> = groups.iter().map(|g| stream.biased(g.len())).collect();
