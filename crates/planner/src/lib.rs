@@ -89,7 +89,7 @@
 //!    candidates up to 2.5 times its quickest route, each searched with its
 //!    candidates alone one step below the best period so far: the search's
 //!    earliest-finishing fits keep to the quickest routes, and slower ones
-//!    through other engines relieve what those share (the mixed job: 87 %,
+//!    through other engines relieve what those share (the mixed job: 89 %,
 //!    `builtin/cycle/assign.rs`). No
 //!    guarantee of the shortest period: the search is cut by its budget,
 //!    and a period that does not place ends it. Each sheet of the job then takes its

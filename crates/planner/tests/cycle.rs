@@ -79,8 +79,8 @@ fn plan_checked(
 }
 
 /// Turned over at the engines (front in the left column of engines, back
-/// in the right), duplex sheets need no return path, whose one inverter
-/// would bound the job at 88.3 ppm. Each engine's inverting exit stops the
+/// in the right), duplex sheets need not take the return path, whose one
+/// inverter would bound the job at 88.3 ppm. Each engine's inverting exit stops the
 /// sheet and holds it about 1.08 s (in at the process speed until the trail
 /// has left the engine, stop, dwell, out), so those exits bind: 111 ppm on
 /// 96 sheets (the engines' bound, 175 ppm, ignores them).
@@ -117,8 +117,10 @@ fn a_duplex_job_is_turned_over_at_the_engines() {
                 .any(|&l| path.lanes[l].module == inverter)
         })
         .count();
+    // The cycle also sends some round the return path, a third inverter
+    // (its engine assignments, `cycle/assign.rs`), but at most half.
     assert!(
-        by_return < plans.len() / 4,
+        by_return <= plans.len() / 2,
         "{by_return} of {} round the return path",
         plans.len()
     );
@@ -153,18 +155,18 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     let (plans, findings, ppm, bound) = plan_job(mixed(96));
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // On its cycle the planner reaches 174.1 ppm on 240 such sheets (bound
+    // On its cycle the planner reaches 178.8 ppm on 240 such sheets (bound
     // 200.4, the output's; 131.6 with the greedy placement alone, 166.9
     // with the search but no other engine assignments, 83.3 %). The floor
-    // fails without the assignments (86.7 % on these 96 with them).
+    // fails without the assignments.
     assert!(
-        ppm >= 0.86 * bound,
+        ppm >= 0.87 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }
 
 /// The engine assignments tried after the search shorten the mixed job's
-/// cycle (2.874 s without them, 2.754 s with the default 8); 0 keeps the
+/// cycle (2.874 s without them, 2.683 s with the default 8); 0 keeps the
 /// search's own.
 #[test]
 fn engine_assignments_after_the_search_shorten_the_mixed_cycle() {
@@ -478,7 +480,9 @@ fn a_sheet_stops_in_an_engines_inverter() {
             );
         }
     }
-    assert!(seen >= plans.len(), "{seen} passes");
+    // At least half the sheets turn over there (the cycle sends the others
+    // round the return path).
+    assert!(2 * seen >= plans.len(), "{seen} passes");
 }
 
 /// Sheets whose last images are made on different engines reach the

@@ -215,9 +215,15 @@ impl BuiltinPlanner<'_> {
                 }
             }
         }
-        // Then other engine assignments, round slower routes ([`assign`]).
+        // Then other engine assignments, round slower routes ([`assign`]),
+        // for a cycle from the job's first page: one started mid-job is
+        // anchored among sheets in flight, which slots fed far ahead on
+        // long routes meet (the default scenario's duplex job: 102.9 ppm on
+        // such a cycle 2.5 % shorter, against 123.1).
+        let from_first_page = slots.first().is_some_and(|r| r.id.page == 0);
+        let explore = self.config.cycle_search > 0 && self.config.cycle_assignments > 0;
         let best = match best {
-            Some(c) if self.config.cycle_search > 0 && self.config.cycle_assignments > 0 => {
+            Some(c) if explore && from_first_page => {
                 let wide = self.assignable(slots, output);
                 Some(self.assign_engines(&wide, t_bound, (c, k), deadline))
             }

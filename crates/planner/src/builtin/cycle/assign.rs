@@ -10,18 +10,22 @@
 //! slower routes through other engines (round the return path, turning the
 //! sheet over there instead) relieve that inverter, but the search never
 //! reaches them. So after it, the planner fixes an *engine assignment* per
-//! slot (the engines that make its images, in order), drawn from the
+//! slot (the engines that make its images, in order), one of the
 //! assignments of the slot's candidates up to [`LONGEST`] times its
 //! quickest, and searches that assignment's candidates one period step
-//! below the best cycle so far, and further down while that places. The
-//! draws come from a fixed pseudo-random stream (biased to quicker
-//! assignments), an assignment whose busiest engine images for most of the
-//! period tried ([`BUSIEST`]) is skipped unsearched, and at most
-//! `PlannerConfig::cycle_assignments` (default 8) are searched: counted,
-//! so the cycle is the same on every machine. On the mixed job: 174.1 ppm
-//! (2.754 s), from 166.9; its first sheet takes 5 s rather than 2 (each
-//! assignment 0.2–0.5 s). The draws are luck: other streams found 166.9
-//! (four of six), 168.5 and 178.9 ppm with 8, and 168.5–171.2 with 32.
+//! below the best cycle so far, and further down while that places. Half
+//! of `PlannerConfig::cycle_assignments` (default 8) go to a local search:
+//! the best cycle's own assignment (first as it is, with all its
+//! candidates up to [`LONGEST`]), then with one slot changed, slot by slot,
+//! quicker alternatives first, the current one replaced by each that
+//! places; the rest to draws from a fixed pseudo-random stream (biased to
+//! quicker assignments). An assignment tried already, or whose busiest
+//! engine images for most of the period tried ([`BUSIEST`]), is skipped
+//! unsearched. Counted, so the cycle is the same on every machine. On the
+//! mixed job: 178.8 ppm (2.683 s), from 166.9, its first sheet in 3.2 s
+//! rather than 2.1 (each search 0.2–0.5 s); the draws alone found 174.1
+//! (and with other streams 166.9 four times in six), the local moves alone
+//! 178.8 but 162.5 on the pattern of 16 that the draws take to 169.4.
 
 use super::{Cycle, Deadline};
 use crate::builtin::{BuiltinPlanner, Candidate};
@@ -35,7 +39,7 @@ use topology::{ModuleIx, ModuleKind};
 const BUSIEST: (u64, u64) = (9, 10);
 
 /// Draws before giving up (most draws of a busy job fail the imaging test
-/// and cost microseconds; the mixed job's best assignment is draw 700-odd).
+/// and cost microseconds).
 const DRAWS: usize = 4096;
 
 /// Longest route of an assignment's candidates, as a multiple of the
@@ -59,6 +63,19 @@ impl BuiltinPlanner<'_> {
         let groups: Vec<Groups> = all.iter().map(|cs| group(cs)).collect();
         let at = |k: u64| t_bound.saturating_add(t_bound.saturating_mul(k) / 100);
         let (mut best, mut best_k) = (best, best_k);
+        // The best cycle's own assignment, and its single-slot changes in
+        // slot order, quicker alternatives first.
+        let mut current: Vec<usize> = best
+            .slots
+            .iter()
+            .zip(&groups)
+            .map(|((c, _), g)| g.iter().position(|x| x.0 == c.engines).unwrap_or(0))
+            .collect();
+        let moves: Vec<(usize, usize)> = (0..groups.len())
+            .flat_map(|j| (0..groups[j].len()).map(move |a| (j, a)))
+            .collect();
+        let mut moves = moves.into_iter();
+        let local = self.config.cycle_assignments / 2;
         let mut stream = Stream(0x2545_f491_4f6c_dd1d);
         let mut searched = 0;
         let mut tried: Vec<Vec<usize>> = Vec::new();
@@ -66,7 +83,15 @@ impl BuiltinPlanner<'_> {
             if searched == self.config.cycle_assignments || best_k == 0 || deadline.passed() {
                 break;
             }
-            let pick: Vec<usize> = groups.iter().map(|g| stream.biased(g.len())).collect();
+            let step = if searched < local { moves.next() } else { None };
+            let pick: Vec<usize> = match step {
+                Some((j, a)) => {
+                    let mut p = current.clone();
+                    p[j] = a;
+                    p
+                }
+                None => groups.iter().map(|g| stream.biased(g.len())).collect(),
+            };
             let target = at(best_k - 1);
             let busy = self.busiest_engine(&groups, &pick) >= target / BUSIEST.1 * BUSIEST.0;
             if busy || tried.contains(&pick) {
@@ -81,7 +106,10 @@ impl BuiltinPlanner<'_> {
                 .collect();
             while best_k > 0 {
                 match self.search_cycle(&cands, at(best_k - 1), deadline) {
-                    Some(c) => (best, best_k) = (c, best_k - 1),
+                    Some(c) => {
+                        (best, best_k) = (c, best_k - 1);
+                        current.clone_from(&pick);
+                    }
                     None => break,
                 }
             }
