@@ -131,6 +131,16 @@ fn mixed(n: usize) -> Vec<(Ink, Option<Ink>)> {
     MIXED.iter().copied().cycle().take(n).collect()
 }
 
+/// The first `n` sheets of the mixed job, released 10 per second.
+fn mixed_job(n: usize) -> Vec<SheetRequest> {
+    let job = Job {
+        sheets: mixed(n),
+        start_ms: 0.0,
+        spacing_ms: 100.0,
+    };
+    requests(&[job], 0.2794)
+}
+
 /// With the search off, the mixed job keeps the greedy placement's cycle
 /// (132 ppm on 240 sheets, 66 % of the bound; with the search: 83 %, see
 /// below).
@@ -171,12 +181,7 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
 #[test]
 fn engine_assignments_after_the_search_shorten_the_mixed_cycle() {
     let path = parc();
-    let job = Job {
-        sheets: mixed(32),
-        start_ms: 0.0,
-        spacing_ms: 100.0,
-    };
-    let reqs = requests(&[job], 0.2794);
+    let reqs = mixed_job(32);
     let period = |cycle_assignments: usize| {
         let cfg = PlannerConfig {
             cycle_assignments,
@@ -342,12 +347,7 @@ fn a_replan_puts_the_rest_of_a_job_back_on_a_cycle() {
     // plans the sheets not yet fed again: on a new cycle, anchored after the
     // sheets in flight, and sooner done than sheet by sheet.
     let path = parc();
-    let job = Job {
-        sheets: mixed(48),
-        start_ms: 0.0,
-        spacing_ms: 100.0,
-    };
-    let reqs = requests(&[job], 0.2794);
+    let reqs = mixed_job(48);
     let last_done = |cycles: bool| {
         let cfg = PlannerConfig::default();
         let mut planner = BuiltinPlanner::new(&path, cfg.clone());
