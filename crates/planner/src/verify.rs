@@ -373,7 +373,11 @@ fn check_transfers(
 /// moves at the engine's process speed: an engine images at that speed,
 /// whatever the waypoints at its ends say. Inside a transfer the loop tracks
 /// a constant speed exactly (1 mm/s); its first and last samples may be a
-/// sample of `a_max` off (the loop lands up to a sample late). Lanes with an
+/// sample of `a_max` off (the loop lands up to a sample late), and so may
+/// the samples of the last two sample periods before the trail leaves: the
+/// sampled loop takes a reference switch up to `h + gap/|w| ≤ 1.5 h` early
+/// (`DiscreteToc::switch_threshold`), so a ramp planned to start as the trail
+/// leaves starts up to that much sooner in discrete time. Lanes with an
 /// imported transit time keep their own timing and are not checked.
 fn check_process_speed(
     path: &PaperPath,
@@ -397,7 +401,8 @@ fn check_process_speed(
         let (s0, s1) = (p.waypoints[i].s_m, p.waypoints[i + 1].s_m + r.length_m);
         let off = trajectory.iter().enumerate().find(|&(j, x)| {
             let timed = path.lanes[p.route.lanes[x.3]].transit_ns.is_some();
-            let tol = if edge(x.3, j) {
+            let leaving = x.1 > s1 - 2.0 * x.2.abs() / VERIFY_RATE_HZ;
+            let tol = if edge(x.3, j) || leaving {
                 2.0 * p.transfers[x.3].a_max / VERIFY_RATE_HZ + 1e-6
             } else {
                 1e-3
