@@ -94,7 +94,7 @@ impl Default for PlannerConfig {
             imported: None,
             cycles: true,
             cycle_search: 150,
-            cycle_assignments: 8,
+            cycle_assignments: 12,
         }
     }
 }

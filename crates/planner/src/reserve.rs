@@ -255,6 +255,20 @@ impl Reservations {
         })
     }
 
+    /// The dense index of `r`, if a hold on it has been compiled.
+    pub fn index_of(&self, r: &Resource) -> Option<u32> {
+        self.index.get(r).copied()
+    }
+
+    /// From the first start to the last end of the holds of `holds` on the
+    /// resource of index `id` (unshifted: no wait), ns, if any.
+    pub fn held_on(holds: &[CompiledHold], id: u32) -> Option<u64> {
+        let on = holds.iter().filter(|h| h.id == id);
+        let start = on.clone().map(|h| h.start).min()?;
+        let end = on.map(|h| h.end).max()?;
+        Some(end - start)
+    }
+
     /// Start and end offsets of a compiled hold, ns.
     pub fn span(h: &CompiledHold) -> (u64, u64) {
         (h.start, h.end)

@@ -165,18 +165,19 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     let (plans, findings, ppm, bound) = plan_job(mixed(96));
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // On its cycle the planner reaches 178.8 ppm on 240 such sheets (bound
+    // On its cycle the planner reaches 180.4 ppm on 240 such sheets (bound
     // 200.4, the output's; 131.6 with the greedy placement alone, 166.9
-    // with the search but no other engine assignments, 83.3 %). The floor
-    // fails without the assignments.
+    // with the search but no other engine assignments, 83.3 %, and 178.8
+    // when assignments with an engine imaging over 90 % of the period were
+    // skipped unsearched). The floor fails with that rule.
     assert!(
-        ppm >= 0.87 * bound,
+        ppm >= 0.896 * bound,
         "{ppm:.1} ppm against a bound of {bound:.1}"
     );
 }
 
 /// The engine assignments tried after the search shorten the mixed job's
-/// cycle (2.874 s without them, 2.683 s with the default 8); 0 keeps the
+/// cycle (2.874 s without them, 2.659 s with the default 12); 0 keeps the
 /// search's own.
 #[test]
 fn engine_assignments_after_the_search_shorten_the_mixed_cycle() {
@@ -191,7 +192,10 @@ fn engine_assignments_after_the_search_shorten_the_mixed_cycle() {
         assert_eq!(cycles.len(), 1, "the job goes on a cycle");
         (cycles[0].1, cycles[0].2)
     };
-    let (none, some) = (period(0), period(8));
+    let (none, some) = (
+        period(0),
+        period(PlannerConfig::default().cycle_assignments),
+    );
     assert_eq!((none.0, some.0), (8, 8), "8 sheets a cycle");
     assert!(
         some.1 * 100 <= none.1 * 97,

@@ -23,6 +23,7 @@
 
 mod anchor;
 mod assign;
+mod complex;
 mod kinds;
 mod layout;
 mod search;

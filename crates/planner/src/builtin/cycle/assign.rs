@@ -14,40 +14,50 @@
 //! assignments of the slot's candidates up to [`LONGEST`] times its
 //! quickest, and searches that assignment's candidates one period step
 //! below the best cycle so far, and further down while that places. Half
-//! of `PlannerConfig::cycle_assignments` (default 8) go to a local search:
+//! of `PlannerConfig::cycle_assignments` (default 12) go to a local search:
 //! the best cycle's own assignment (first as it is, with all its
 //! candidates up to [`LONGEST`]), then with one slot changed, slot by slot,
 //! quicker alternatives first, the current one replaced by each that
 //! places; the rest to draws from a fixed pseudo-random stream (biased to
-//! quicker assignments). An assignment tried already, or whose busiest
-//! engine images for most of the period tried ([`BUSIEST`]), is skipped
-//! unsearched. Counted, so the cycle is the same on every machine. On the
-//! mixed job: 178.8 ppm (2.683 s), from 166.9, its first sheet in 3.2 s
-//! rather than 2.1 (each search 0.2–0.5 s); the draws alone found 174.1
-//! (and with other streams 166.9 four times in six), the local moves alone
-//! 178.8 but 162.5 on the pattern of 16 that the draws take to 169.4.
+//! quicker assignments). An assignment tried already, or whose engine
+//! complexes cannot image it within the period tried (the lower bound of
+//! [`complex`]: image times, and the inverting exits every candidate of a
+//! group takes straight after an engine), is skipped unsearched. Counted,
+//! so the cycle is the same on every machine. On the mixed job: 180.5 ppm
+//! (2.659 s), from 166.9 without assignments; its first sheet plans in
+//! 5.2 s (each search 0.1–0.5 s). The draws alone found 174.1 (and with
+//! other streams 166.9 four times in six), the local moves alone 178.8 but
+//! 162.5 on the pattern of 16 that the draws take to 169.4. The bound
+//! replaced a rule that skipped any assignment with an engine imaging over
+//! 90 % of the period: every 8-sheet assignment of the mixed job has an
+//! engine imaging 2.4 s (12 images on 4 engines), so below 2.667 s that
+//! rule searched nothing, and 2.659 s was out of reach.
 
+use super::complex::{self, Image};
 use super::{Cycle, Deadline};
 use crate::builtin::{BuiltinPlanner, Candidate};
-use std::collections::HashMap;
 use std::sync::Arc;
-use topology::{ModuleIx, ModuleKind};
+use topology::ModuleIx;
 
-/// An assignment is searched only if no engine images for more than this
-/// share of the period tried (numerator, denominator): 9/10. No cycle the
-/// search has placed keeps an engine over 84 % busy.
-const BUSIEST: (u64, u64) = (9, 10);
-
-/// Draws before giving up (most draws of a busy job fail the imaging test
-/// and cost microseconds).
+/// Draws before giving up (most draws of a busy job fail the bound and
+/// cost microseconds).
 const DRAWS: usize = 4096;
 
 /// Longest route of an assignment's candidates, as a multiple of the
 /// slot's quickest (numerator, denominator): 2.5.
 pub(super) const LONGEST: (u64, u64) = (5, 2);
 
-/// A slot's candidates grouped by engine assignment, quickest first.
-type Groups = Vec<(Vec<ModuleIx>, Vec<Arc<Candidate>>)>;
+/// Candidates that image on the same engines, in order, each leaving
+/// through the same inverting exit or none.
+struct Group {
+    /// The engines, in image order.
+    engines: Vec<ModuleIx>,
+    /// Per image: the shortest hold of the inverting exit the sheet leaves
+    /// that engine through, if every candidate of the group takes one, ns.
+    holds: Vec<Option<u64>>,
+    /// The candidates, quickest first.
+    cands: Vec<Arc<Candidate>>,
+}
 
 impl BuiltinPlanner<'_> {
     /// A cycle shorter than `best` (at `best_k` steps of 1 % over
@@ -60,16 +70,15 @@ impl BuiltinPlanner<'_> {
         (best, best_k): (Cycle, u64),
         deadline: Deadline,
     ) -> Cycle {
-        let groups: Vec<Groups> = all.iter().map(|cs| group(cs)).collect();
+        let groups: Vec<Vec<Group>> = all.iter().map(|cs| self.group(cs)).collect();
         let at = |k: u64| t_bound.saturating_add(t_bound.saturating_mul(k) / 100);
         let (mut best, mut best_k) = (best, best_k);
-        // The best cycle's own assignment, and its single-slot changes in
-        // slot order, quicker alternatives first.
+        // The best cycle's own assignment, the start of the local search.
         let mut current: Vec<usize> = best
             .slots
             .iter()
             .zip(&groups)
-            .map(|((c, _), g)| g.iter().position(|x| x.0 == c.engines).unwrap_or(0))
+            .map(|((c, _), g)| g.iter().position(|x| x.engines == c.engines).unwrap_or(0))
             .collect();
         let moves: Vec<(usize, usize)> = (0..groups.len())
             .flat_map(|j| (0..groups[j].len()).map(move |a| (j, a)))
@@ -83,6 +92,7 @@ impl BuiltinPlanner<'_> {
             if searched == self.config.cycle_assignments || best_k == 0 || deadline.passed() {
                 break;
             }
+            let target = at(best_k - 1);
             let step = if searched < local { moves.next() } else { None };
             let pick: Vec<usize> = match step {
                 Some((j, a)) => {
@@ -92,9 +102,7 @@ impl BuiltinPlanner<'_> {
                 }
                 None => groups.iter().map(|g| stream.biased(g.len())).collect(),
             };
-            let target = at(best_k - 1);
-            let busy = self.busiest_engine(&groups, &pick) >= target / BUSIEST.1 * BUSIEST.0;
-            if busy || tried.contains(&pick) {
+            if tried.contains(&pick) || self.period_bound(&groups, &pick) > target {
                 continue;
             }
             tried.push(pick.clone());
@@ -102,7 +110,7 @@ impl BuiltinPlanner<'_> {
             let cands: Vec<Vec<Arc<Candidate>>> = groups
                 .iter()
                 .zip(&pick)
-                .map(|(g, &p)| g[p].1.clone())
+                .map(|(g, &p)| g[p].cands.clone())
                 .collect();
             while best_k > 0 {
                 match self.search_cycle(&cands, at(best_k - 1), deadline) {
@@ -117,32 +125,44 @@ impl BuiltinPlanner<'_> {
         best
     }
 
-    /// The longest any engine images in one cycle of the assignment `pick`.
-    fn busiest_engine(&self, groups: &[Groups], pick: &[usize]) -> u64 {
-        let mut busy: HashMap<ModuleIx, u64> = HashMap::new();
-        for (g, &p) in groups.iter().zip(pick) {
-            for &e in &g[p].0 {
-                if let ModuleKind::MarkingEngine { image_time_ms, .. } = self.path.modules[e].kind {
-                    *busy.entry(e).or_insert(0) += topology::ms_to_ns(image_time_ms);
+    /// The least period the assignment `pick` allows by its engine
+    /// complexes ([`complex`]): the longest any engine takes for its images.
+    fn period_bound(&self, groups: &[Vec<Group>], pick: &[usize]) -> u64 {
+        let images = groups
+            .iter()
+            .zip(pick)
+            .flat_map(|(g, &p)| g[p].engines.iter().copied().zip(g[p].holds.iter().copied()));
+        complex::period_bound(self.path, images)
+    }
+
+    fn images(&self, c: &Candidate) -> Vec<Image> {
+        complex::images(self.path, &self.reservations, c)
+    }
+
+    /// `cands` (quickest first) grouped by engines and inverting exits,
+    /// each group in their order and at most [`super::CANDIDATES`] long.
+    fn group(&self, cands: &[Arc<Candidate>]) -> Vec<Group> {
+        let mut out: Vec<Group> = Vec::new();
+        for c in cands {
+            let images = self.images(c);
+            let holds = images.iter().map(|&(_, x)| x.map(|x| x.1));
+            match out.iter_mut().find(|g| g.engines == c.engines) {
+                Some(g) if g.cands.len() < super::CANDIDATES => {
+                    for (h, x) in g.holds.iter_mut().zip(holds) {
+                        *h = h.zip(x).map(|(a, b)| a.min(b));
+                    }
+                    g.cands.push(Arc::clone(c));
                 }
+                Some(_) => {}
+                None => out.push(Group {
+                    engines: c.engines.clone(),
+                    holds: holds.collect(),
+                    cands: vec![Arc::clone(c)],
+                }),
             }
         }
-        busy.into_values().max().unwrap_or(0)
+        out
     }
-}
-
-/// `cands` (quickest first) grouped by engine assignment, each group in
-/// their order and at most [`super::CANDIDATES`] long.
-fn group(cands: &[Arc<Candidate>]) -> Groups {
-    let mut out: Groups = Vec::new();
-    for c in cands {
-        match out.iter_mut().find(|(e, _)| *e == c.engines) {
-            Some((_, g)) if g.len() < super::CANDIDATES => g.push(Arc::clone(c)),
-            Some(_) => {}
-            None => out.push((c.engines.clone(), vec![Arc::clone(c)])),
-        }
-    }
-    out
 }
 
 /// A fixed pseudo-random stream (64-bit LCG, high bits).

@@ -162,3 +162,88 @@ fn the_greedy_placement_tries_no_fit_past_its_budget() {
     );
     assert_eq!(short, 0);
 }
+
+/// The mixed job of `scenarios/mixed-long.ron`, 24 pages of its 8 kinds.
+fn mixed_job(n: usize) -> Vec<SheetRequest> {
+    use Ink::{Colour as C, Mono as M};
+    let kinds: [&[Ink]; 8] = [&[M], &[C], &[M, M], &[C, M], &[M], &[C, C], &[M], &[M, C]];
+    (0..n)
+        .map(|page| {
+            let sides = [Side::Front, Side::Back];
+            let marks = kinds[page % 8]
+                .iter()
+                .zip(sides)
+                .map(|(&ink, side)| Mark { side, ink })
+                .collect();
+            SheetRequest {
+                id: SheetId { job: 0, page },
+                marks,
+                feeder: None,
+                output: None,
+                release_ns: 100_000_000 * page as u64,
+                length_m: 0.2794,
+                job_sheets: n,
+            }
+        })
+        .collect()
+}
+
+/// The engine complexes' bound (`complex`) is a lower bound: on the mixed
+/// job's cycles, with and without the engine assignments after the search,
+/// each slot's images with the holds of the inverting exits its candidate
+/// takes, it is at most the period. Each exit's hold lies between the
+/// least an inverter can take (a sheet in and out at the nips' 1 m/s, and
+/// the 100 ms dwell) and two seconds. The search's own cycle images both
+/// colour-front duplex pages and a colour simplex page on engine-1, so
+/// there the exits raise the bound over the imaging alone (2.4 s).
+#[test]
+fn the_engine_complexes_bound_the_mixed_cycles_from_below() {
+    let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
+    let path = PaperPath::build(&spec).expect("valid fixture");
+    let reqs = mixed_job(24);
+    for cycle_assignments in [0, PlannerConfig::default().cycle_assignments] {
+        let config = PlannerConfig {
+            cycle_assignments,
+            ..PlannerConfig::default()
+        };
+        let mut planner = BuiltinPlanner::new(&path, config);
+        for r in plan_stream(&mut planner, &reqs) {
+            r.expect("every sheet planned");
+        }
+        let cycle = planner
+            .cycles
+            .get(&0)
+            .expect("the mixed job goes on a cycle");
+        let images: Vec<_> = cycle
+            .slots
+            .iter()
+            .flat_map(|(c, _)| super::complex::images(&path, &planner.reservations, c))
+            .collect();
+        assert_eq!(images.len(), 12, "12 images per 8 pages");
+        for h in images.iter().filter_map(|i| i.1.map(|x| x.1)) {
+            assert!(
+                (2.0 * 0.2794 + 0.1) * 1e9 < h as f64 && h < 2_000_000_000,
+                "hold {h} ns"
+            );
+        }
+        let bound = |exits: bool| {
+            let images = images
+                .iter()
+                .map(|i| (i.0, i.1.filter(|_| exits).map(|x| x.1)));
+            super::complex::period_bound(&path, images)
+        };
+        let (with, without) = (bound(true), bound(false));
+        assert!(
+            with <= cycle.period,
+            "bound {with} over the period {}",
+            cycle.period
+        );
+        assert_eq!(
+            without, 2_400_000_000,
+            "engine imaging, {cycle_assignments} assignments"
+        );
+        if cycle_assignments == 0 {
+            assert!(with > without, "the exits add nothing: {with}");
+        }
+    }
+}
