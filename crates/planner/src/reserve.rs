@@ -260,13 +260,16 @@ impl Reservations {
         self.index.get(r).copied()
     }
 
-    /// From the first start to the last end of the holds of `holds` on the
-    /// resource of index `id` (unshifted: no wait), ns, if any.
-    pub fn held_on(holds: &[CompiledHold], id: u32) -> Option<u64> {
-        let on = holds.iter().filter(|h| h.id == id);
-        let start = on.clone().map(|h| h.start).min()?;
-        let end = on.map(|h| h.end).max()?;
-        Some(end - start)
+    /// The holds of `holds` on the resource of index `id`, unshifted (no
+    /// wait): (start, end) ns, by start.
+    pub fn holds_on(holds: &[CompiledHold], id: u32) -> Vec<(u64, u64)> {
+        let mut on: Vec<(u64, u64)> = holds
+            .iter()
+            .filter(|h| h.id == id)
+            .map(|h| (h.start, h.end))
+            .collect();
+        on.sort_unstable();
+        on
     }
 
     /// Start and end offsets of a compiled hold, ns.

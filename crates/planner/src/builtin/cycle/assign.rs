@@ -23,17 +23,18 @@
 //! complexes cannot image it within the period tried (the lower bound of
 //! [`complex`]: image times, and the inverting exits every candidate of a
 //! group takes straight after an engine), is skipped unsearched. Counted,
-//! so the cycle is the same on every machine. On the mixed job: 180.5 ppm
+//! so the cycle is the same on every machine. On the mixed job: 180.4 ppm
 //! (2.659 s), from 166.9 without assignments; its first sheet plans in
-//! 5.2 s (each search 0.1–0.5 s). The draws alone found 174.1 (and with
-//! other streams 166.9 four times in six), the local moves alone 178.8 but
-//! 162.5 on the pattern of 16 that the draws take to 169.4. The bound
+//! 5.2 s (each search 0.1–0.5 s). Under the 90 % rule below, with 8
+//! searches, the draws alone found 174.1 (and with other streams 166.9
+//! four times in six), the local moves alone 178.8 but 162.5 on the
+//! pattern of 16 that the draws take to 169.4. The bound
 //! replaced a rule that skipped any assignment with an engine imaging over
 //! 90 % of the period: every 8-sheet assignment of the mixed job has an
 //! engine imaging 2.4 s (12 images on 4 engines), so below 2.667 s that
 //! rule searched nothing, and 2.659 s was out of reach.
 
-use super::complex::{self, Image};
+use super::complex::{self, Exit, Image};
 use super::{Cycle, Deadline};
 use crate::builtin::{BuiltinPlanner, Candidate};
 use std::sync::Arc;
@@ -47,14 +48,13 @@ const DRAWS: usize = 4096;
 /// slot's quickest (numerator, denominator): 2.5.
 pub(super) const LONGEST: (u64, u64) = (5, 2);
 
-/// Candidates that image on the same engines, in order, each leaving
-/// through the same inverting exit or none.
+/// Candidates that image on the same engines, in order.
 struct Group {
     /// The engines, in image order.
     engines: Vec<ModuleIx>,
-    /// Per image: the shortest hold of the inverting exit the sheet leaves
-    /// that engine through, if every candidate of the group takes one, ns.
-    holds: Vec<Option<u64>>,
+    /// Per image: the inverting exit straight after the engine that every
+    /// candidate of the group takes ([`complex::Exit::common`]), if any.
+    exits: Vec<Option<Exit>>,
     /// The candidates, quickest first.
     cands: Vec<Arc<Candidate>>,
 }
@@ -131,7 +131,7 @@ impl BuiltinPlanner<'_> {
         let images = groups
             .iter()
             .zip(pick)
-            .flat_map(|(g, &p)| g[p].engines.iter().copied().zip(g[p].holds.iter().copied()));
+            .flat_map(|(g, &p)| g[p].engines.iter().copied().zip(g[p].exits.iter().copied()));
         complex::period_bound(self.path, images)
     }
 
@@ -139,24 +139,23 @@ impl BuiltinPlanner<'_> {
         complex::images(self.path, &self.reservations, c)
     }
 
-    /// `cands` (quickest first) grouped by engines and inverting exits,
-    /// each group in their order and at most [`super::CANDIDATES`] long.
+    /// `cands` (quickest first) grouped by engines, each group in their
+    /// order and at most [`super::CANDIDATES`] long.
     fn group(&self, cands: &[Arc<Candidate>]) -> Vec<Group> {
         let mut out: Vec<Group> = Vec::new();
         for c in cands {
-            let images = self.images(c);
-            let holds = images.iter().map(|&(_, x)| x.map(|x| x.1));
+            let exits = self.images(c).into_iter().map(|(_, x)| x);
             match out.iter_mut().find(|g| g.engines == c.engines) {
                 Some(g) if g.cands.len() < super::CANDIDATES => {
-                    for (h, x) in g.holds.iter_mut().zip(holds) {
-                        *h = h.zip(x).map(|(a, b)| a.min(b));
+                    for (a, b) in g.exits.iter_mut().zip(exits) {
+                        *a = Exit::common(*a, b);
                     }
                     g.cands.push(Arc::clone(c));
                 }
                 Some(_) => {}
                 None => out.push(Group {
                     engines: c.engines.clone(),
-                    holds: holds.collect(),
+                    exits: exits.collect(),
                     cands: vec![Arc::clone(c)],
                 }),
             }

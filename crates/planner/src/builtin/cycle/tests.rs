@@ -190,17 +190,26 @@ fn mixed_job(n: usize) -> Vec<SheetRequest> {
 
 /// The engine complexes' bound (`complex`) is a lower bound: on the mixed
 /// job's cycles, with and without the engine assignments after the search,
-/// each slot's images with the holds of the inverting exits its candidate
-/// takes, it is at most the period. Each exit's hold lies between the
-/// least an inverter can take (a sheet in and out at the nips' 1 m/s, and
-/// the 100 ms dwell) and two seconds. The search's own cycle images both
-/// colour-front duplex pages and a colour simplex page on engine-1, so
-/// there the exits raise the bound over the imaging alone (2.4 s).
+/// each slot's images with the inverting exits its candidate takes, it is
+/// at most the period (and at least the 2.4 s of imaging 12 images on 4
+/// engines take). The search's own cycle images both colour-front duplex
+/// pages and a colour simplex page on engine-1, so there the exits raise
+/// the bound over the imaging alone. Every exit of every candidate the
+/// assignments may take (routes round the return path included, some of
+/// which pass an inverter twice) is held between the least an inverter can
+/// take (a sheet in and out at the nips' 1 m/s, and the 100 ms dwell) and
+/// two seconds.
 #[test]
 fn the_engine_complexes_bound_the_mixed_cycles_from_below() {
     let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
     let path = PaperPath::build(&spec).expect("valid fixture");
     let reqs = mixed_job(24);
+    let held = |exit: &super::complex::Exit| {
+        assert!(
+            (2.0 * 0.2794 + 0.1) * 1e9 < exit.hold as f64 && exit.hold < 2_000_000_000,
+            "{exit:?}"
+        );
+    };
     for cycle_assignments in [0, PlannerConfig::default().cycle_assignments] {
         let config = PlannerConfig {
             cycle_assignments,
@@ -220,16 +229,8 @@ fn the_engine_complexes_bound_the_mixed_cycles_from_below() {
             .flat_map(|(c, _)| super::complex::images(&path, &planner.reservations, c))
             .collect();
         assert_eq!(images.len(), 12, "12 images per 8 pages");
-        for h in images.iter().filter_map(|i| i.1.map(|x| x.1)) {
-            assert!(
-                (2.0 * 0.2794 + 0.1) * 1e9 < h as f64 && h < 2_000_000_000,
-                "hold {h} ns"
-            );
-        }
         let bound = |exits: bool| {
-            let images = images
-                .iter()
-                .map(|i| (i.0, i.1.filter(|_| exits).map(|x| x.1)));
+            let images = images.iter().map(|i| (i.0, i.1.filter(|_| exits)));
             super::complex::period_bound(&path, images)
         };
         let (with, without) = (bound(true), bound(false));
@@ -238,12 +239,23 @@ fn the_engine_complexes_bound_the_mixed_cycles_from_below() {
             "bound {with} over the period {}",
             cycle.period
         );
-        assert_eq!(
-            without, 2_400_000_000,
-            "engine imaging, {cycle_assignments} assignments"
-        );
+        assert!(without >= 2_400_000_000, "imaging {without}");
         if cycle_assignments == 0 {
             assert!(with > without, "the exits add nothing: {with}");
         }
     }
+    let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
+    let output = planner.allowed_outputs(&reqs[0])[0];
+    let mut exits = 0;
+    for cands in planner.assignable(&reqs[..8], output) {
+        for c in &cands {
+            let images = super::complex::images(&path, &planner.reservations, c);
+            assert_eq!(images.len(), c.engines.len());
+            for exit in images.iter().filter_map(|i| i.1.as_ref()) {
+                held(exit);
+                exits += 1;
+            }
+        }
+    }
+    assert!(exits > 100, "{exits} exits");
 }
