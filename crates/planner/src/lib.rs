@@ -89,8 +89,10 @@
 //!    candidates up to 2.5 times its quickest route, each searched with its
 //!    candidates alone one step below the best period so far: the search's
 //!    earliest-finishing fits keep to the quickest routes, and slower ones
-//!    through other engines relieve what those share (the mixed job: 89 %,
-//!    `builtin/cycle/assign.rs`). No
+//!    through other engines relieve what those share (the mixed job: 90 %,
+//!    `builtin/cycle/assign.rs`); an assignment that a lower bound from its
+//!    engines' image times and the inverting exits straight after them
+//!    rules out at that period is not searched (`builtin/cycle/complex.rs`). No
 //!    guarantee of the shortest period: the search is cut by its budget,
 //!    and a period that does not place ends it. Each sheet of the job then takes its
 //!    slot's candidate exactly on the cycle's grid when the real
