@@ -48,6 +48,13 @@ fn default_scenario_plans_every_sheet_in_order_without_violations() {
     assert_eq!(cycles[0]["job"], "report");
     let from = cycles[0]["from_page"].as_u64().unwrap();
     assert!(from > 0 && from < 40, "{from}");
+    // The slowest sheet is the max of the times, and includes a cycle
+    // search exactly when it is a cycled job's first page or its cycle's.
+    let slowest = &v["slowest_sheet"];
+    assert_eq!(slowest["planning_time_us"], v["planning_time_us"]["max"]);
+    let page = slowest["page"].as_u64().unwrap();
+    let searched = slowest["job"] == "report" && (page == 0 || page == from);
+    assert_eq!(slowest["cycle_search"], searched, "{slowest}");
     let sheet = &v["per_sheet"][0];
     let route = sheet["route"].as_array().unwrap();
     assert!(
@@ -76,7 +83,9 @@ fn default_scenario_plans_every_sheet_in_order_without_violations() {
 #[test]
 fn plans_are_deterministic() {
     let strip = |mut v: serde_json::Value| {
-        v.as_object_mut().unwrap().remove("planning_time_us");
+        let o = v.as_object_mut().unwrap();
+        o.remove("planning_time_us");
+        o.remove("slowest_sheet");
         v
     };
     let a = strip(plan_json(&["scenarios/mixed-long.ron"]));
@@ -229,7 +238,9 @@ fn utilization_of_the_binding_module_matches_the_throughput() {
 #[test]
 fn run_is_the_readme_main_job_and_plans_like_plan() {
     let strip = |mut v: serde_json::Value| {
-        v.as_object_mut().unwrap().remove("planning_time_us");
+        let o = v.as_object_mut().unwrap();
+        o.remove("planning_time_us");
+        o.remove("slowest_sheet");
         v
     };
     let out = paperpath(&["run", "--json"]);

@@ -18,6 +18,17 @@ pub struct Quantiles {
     pub total: f64,
 }
 
+/// The sheet that took longest to plan.
+#[derive(Serialize)]
+pub struct SlowestJson {
+    pub job: String,
+    pub page: usize,
+    pub planning_time_us: f64,
+    /// Whether its time includes its job's cycle search (the job's first
+    /// page on a cycle, planned when the job was looked ahead at).
+    pub cycle_search: bool,
+}
+
 #[derive(Serialize)]
 pub struct SheetJson {
     pub job: String,
@@ -60,6 +71,8 @@ pub struct PlanJson {
     pub throughput_bound_ppm: f64,
     pub bound_limited_by: String,
     pub planning_time_us: Quantiles,
+    /// `None` (null) with no sheet.
+    pub slowest_sheet: Option<SlowestJson>,
     pub in_order: bool,
     pub violations: usize,
     pub violation_list: Vec<String>,
@@ -176,6 +189,7 @@ pub fn report(s: &LoadedScenario, o: &Outcome) -> PlanJson {
         throughput_bound_ppm: bound.sheets_per_min,
         bound_limited_by: bound.limited_by,
         planning_time_us: quantiles(&o.times_us),
+        slowest_sheet: slowest(s, o),
         in_order: !audit.violations.iter().any(|v| v.contains("output '")),
         violations: audit.violations.len(),
         violation_list: audit.violations.iter().take(20).cloned().collect(),
@@ -221,6 +235,43 @@ pub fn steady_ppm(plans: &[SheetPlan]) -> Option<f64> {
     };
     let span = (done[b] - done[a]) as f64 * 1e-9;
     (span > 0.0).then(|| (b - a) as f64 / span * 60.0)
+}
+
+/// The request planned slowest, and whether that time includes its job's
+/// cycle search: the search runs when the job's first sheet is planned, and
+/// a cycle from mid-job is searched when its first page is.
+fn slowest(s: &LoadedScenario, o: &Outcome) -> Option<SlowestJson> {
+    let (i, &us) = o
+        .times_us
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))?;
+    let id = o.requests.get(i)?.id;
+    let cycle_search = o
+        .cycles
+        .iter()
+        .any(|&(job, _, _, from)| job == id.job && (id.page == 0 || id.page == from));
+    Some(SlowestJson {
+        job: s
+            .scenario
+            .jobs
+            .get(id.job)
+            .map_or_else(|| id.job.to_string(), |j| j.id.clone()),
+        page: id.page,
+        planning_time_us: us,
+        cycle_search,
+    })
+}
+
+/// A duration given in µs, in the unit that reads best.
+fn duration(us: f64) -> String {
+    if us < 1e3 {
+        format!("{us:.1} µs")
+    } else if us < 1e6 {
+        format!("{:.2} ms", us * 1e-3)
+    } else {
+        format!("{:.2} s", us * 1e-6)
+    }
 }
 
 fn quantiles(xs: &[f64]) -> Quantiles {
@@ -339,10 +390,21 @@ pub fn human(s: &LoadedScenario, r: &PlanJson) -> String {
             busiest.join(", ")
         );
     }
+    let slowest = r.slowest_sheet.as_ref().map_or_else(String::new, |w| {
+        let search = if w.cycle_search {
+            ", with its job's cycle search"
+        } else {
+            ""
+        };
+        format!(" (job '{}' page {}{search})", w.job, w.page)
+    });
+    let q = &r.planning_time_us;
     let _ = writeln!(
         o,
-        "  planning time   p50 {:.1} µs, p99 {:.1} µs, max {:.1} µs per sheet",
-        r.planning_time_us.p50, r.planning_time_us.p99, r.planning_time_us.max
+        "  planning time   p50 {}, p99 {}, max {} per sheet{slowest}",
+        duration(q.p50),
+        duration(q.p99),
+        duration(q.max)
     );
     let _ = writeln!(
         o,
