@@ -165,7 +165,7 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
     let (plans, findings, ppm, bound) = plan_job(mixed(96));
     assert!(findings.is_empty(), "{findings:?}");
     assert!(in_page_order(&plans));
-    // On its cycle the planner reaches 180.4 ppm on 240 such sheets (bound
+    // On its cycle the planner reaches 180.9 ppm on 240 such sheets (bound
     // 200.4, the output's; 131.6 with the greedy placement alone, 166.9
     // with the search but no other engine assignments, 83.3 %, and 178.8
     // when assignments with an engine imaging over 90 % of the period were
@@ -177,7 +177,7 @@ fn the_mixed_job_follows_its_cycle_without_violations() {
 }
 
 /// The engine assignments tried after the search shorten the mixed job's
-/// cycle (2.874 s without them, 2.659 s with the default 12); 0 keeps the
+/// cycle (2.874 s without them, 2.651 s with the default 12); 0 keeps the
 /// search's own.
 #[test]
 fn engine_assignments_after_the_search_shorten_the_mixed_cycle() {

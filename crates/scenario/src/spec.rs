@@ -274,8 +274,8 @@ pub struct PlannerSection {
     /// Engine assignments searched after that search (each slot's engines
     /// fixed, from its candidates up to 2.5 times its quickest route; 0:
     /// none). Each costs a search; more can find shorter cycles (the mixed
-    /// job of `mixed-long.ron`: 166.9 ppm with none, 178.8 with 8, 180.4
-    /// with 12). Default: 12.
+    /// job of `mixed-long.ron`: 166.9 ppm with none, 180.9 with 12).
+    /// Default: 12.
     pub cycle_assignments: u32,
 }
 

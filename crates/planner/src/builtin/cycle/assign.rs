@@ -23,9 +23,12 @@
 //! complexes cannot image it within the period tried (the lower bound of
 //! [`complex`]: image times, and the inverting exits every candidate of a
 //! group takes straight after an engine), is skipped unsearched. Counted,
-//! so the cycle is the same on every machine. On the mixed job: 180.4 ppm
-//! (2.659 s), from 166.9 without assignments; its first sheet plans in
-//! 5.2 s (each search 0.1–0.5 s). Under the 90 % rule below, with 8
+//! so the cycle is the same on every machine. Last, periods 0.1 % of the
+//! bound apart below the best are searched on its assignment while they
+//! place (the 1 % steps are a grid, not a property of the printer). On the
+//! mixed job: 180.9 ppm (2.651 s; 2.659 s on the 1 % grid), from 166.9
+//! without assignments; its first sheet plans in about 6 s (each search
+//! 0.1–0.5 s). Under the 90 % rule below, with 8
 //! searches, the draws alone found 174.1 (and with other streams 166.9
 //! four times in six), the local moves alone 178.8 but 162.5 on the
 //! pattern of 16 that the draws take to 169.4. The bound
@@ -43,6 +46,13 @@ use topology::ModuleIx;
 /// Draws before giving up (most draws of a busy job fail the bound and
 /// cost microseconds).
 const DRAWS: usize = 4096;
+
+/// The finer period step below the best cycle, as a share of the bound's
+/// period (numerator, denominator): 0.1 %.
+const FINE: (u64, u64) = (1, 1000);
+
+/// Finer steps tried at most (one short of a whole 1 % step).
+const FINE_STEPS: usize = 9;
 
 /// Longest route of an assignment's candidates, as a multiple of the
 /// slot's quickest (numerator, denominator): 2.5.
@@ -120,6 +130,34 @@ impl BuiltinPlanner<'_> {
                     }
                     None => break,
                 }
+            }
+        }
+        self.refine(&groups, &current, t_bound, best, deadline)
+    }
+
+    /// `best` (on the assignment `current`), or a shorter cycle on it:
+    /// periods [`FINE`] of the bound apart below it, while they place, at
+    /// most [`FINE_STEPS`] of them (the 1 % steps above are a grid, not a
+    /// property of the printer).
+    fn refine(
+        &self,
+        groups: &[Vec<Group>],
+        current: &[usize],
+        t_bound: u64,
+        mut best: Cycle,
+        deadline: Deadline,
+    ) -> Cycle {
+        let cands: Vec<Vec<Arc<Candidate>>> = groups
+            .iter()
+            .zip(current)
+            .map(|(g, &p)| g[p].cands.clone())
+            .collect();
+        let step = t_bound / FINE.1 * FINE.0;
+        for _ in 0..FINE_STEPS {
+            let next = best.period.saturating_sub(step);
+            match self.search_cycle(&cands, next, deadline) {
+                Some(c) => best = c,
+                None => break,
             }
         }
         best
