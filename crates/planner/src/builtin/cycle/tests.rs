@@ -198,7 +198,8 @@ fn mixed_job(n: usize) -> Vec<SheetRequest> {
 /// assignments may take (routes round the return path included, some of
 /// which pass an inverter twice) is held between the least an inverter can
 /// take (a sheet in and out at the nips' 1 m/s, and the 100 ms dwell) and
-/// two seconds.
+/// two seconds. The search's own period lies on its grid of 1 % steps over
+/// the bound; with the assignments it is refined off that grid.
 #[test]
 fn the_engine_complexes_bound_the_mixed_cycles_from_below() {
     let spec = topology::parc::builtin("parc-hypermodular").expect("built-in fixture");
@@ -240,8 +241,24 @@ fn the_engine_complexes_bound_the_mixed_cycles_from_below() {
             cycle.period
         );
         assert!(without >= 2_400_000_000, "imaging {without}");
+        // The search's periods are 1 % steps over the bound's; the
+        // assignments' last searches refine below them in 0.1 % steps.
+        let bound = crate::bound::throughput_bound(&path, &reqs[..8], 0.02, &[]);
+        let t_bound = (8.0 * 60e9 / bound.sheets_per_min) as u64;
+        let on_grid = (0..=super::STEPS).any(|k| t_bound + t_bound * k / 100 == cycle.period);
         if cycle_assignments == 0 {
             assert!(with > without, "the exits add nothing: {with}");
+            assert!(
+                on_grid,
+                "{} ns is off the 1 % grid of {t_bound}",
+                cycle.period
+            );
+        } else {
+            assert!(
+                !on_grid,
+                "{} ns not refined below the 1 % grid",
+                cycle.period
+            );
         }
     }
     let mut planner = BuiltinPlanner::new(&path, PlannerConfig::default());
