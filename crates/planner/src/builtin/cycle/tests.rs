@@ -163,29 +163,20 @@ fn the_greedy_placement_tries_no_fit_past_its_budget() {
     assert_eq!(short, 0);
 }
 
-/// The mixed job of `scenarios/mixed-long.ron`, 24 pages of its 8 kinds.
+/// The mixed job of `scenarios/mixed-long.ron`: `n` pages of its 8 kinds.
 fn mixed_job(n: usize) -> Vec<SheetRequest> {
     use Ink::{Colour as C, Mono as M};
     let kinds: [&[Ink]; 8] = [&[M], &[C], &[M, M], &[C, M], &[M], &[C, C], &[M], &[M, C]];
-    (0..n)
-        .map(|page| {
-            let sides = [Side::Front, Side::Back];
-            let marks = kinds[page % 8]
-                .iter()
-                .zip(sides)
-                .map(|(&ink, side)| Mark { side, ink })
-                .collect();
-            SheetRequest {
-                id: SheetId { job: 0, page },
-                marks,
-                feeder: None,
-                output: None,
-                release_ns: 100_000_000 * page as u64,
-                length_m: 0.2794,
-                job_sheets: n,
-            }
-        })
-        .collect()
+    let mut reqs = job(0, n, 0, &[]);
+    for r in &mut reqs {
+        let sides = [Side::Front, Side::Back];
+        r.marks = kinds[r.id.page % 8]
+            .iter()
+            .zip(sides)
+            .map(|(&ink, side)| Mark { side, ink })
+            .collect();
+    }
+    reqs
 }
 
 /// The engine complexes' bound (`complex`) is a lower bound: on the mixed
